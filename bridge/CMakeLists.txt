@@ -17,7 +17,8 @@ find_package(Java 11 COMPONENTS Development)
 
 set(KLOPFDOG_LCM_TYPES
   lcmt_sensor_sample lcmt_sensor_frame lcmt_action_command lcmt_action_event
-  lcmt_stimulus_event lcmt_brain_state lcmt_trainer_command lcmt_heartbeat lcmt_link_health)
+  lcmt_stimulus_event lcmt_brain_state lcmt_trainer_command lcmt_heartbeat lcmt_link_health
+  lcmt_brain_select lcmt_brain_installed)
 set(lcm_sources "")
 set(cpp_outputs "")
 set(java_outputs "")
@@ -80,6 +81,6 @@ klopfdog_warnings(klopfdog_bridge)
 
 # The brain's side of the bridge: sensor frames in, brain state and commands out.
 # Links the learning core only: no ODE, OSMesa or OpenCV.
-add_library(klopfdog_brain_node STATIC src/brain_node.cpp src/brain_replay.cpp)
+add_library(klopfdog_brain_node STATIC src/brain_node.cpp src/brain_replay.cpp src/study_brain.cpp)
 target_link_libraries(klopfdog_brain_node PUBLIC klopfdog_bridge klopfdog_core)
 klopfdog_warnings(klopfdog_brain_node)

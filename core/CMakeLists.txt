@@ -5,6 +5,7 @@ add_library(klopfdog_core
   src/network.cpp
   src/period_sampler.cpp
   src/protocol.cpp
+  src/study_sets.cpp
   src/weights_file.cpp)
 target_include_directories(klopfdog_core PUBLIC include)
 target_link_libraries(klopfdog_core PUBLIC Eigen3::Eigen)
@@ -14,6 +15,6 @@ endif()
 klopfdog_warnings(klopfdog_core)
 
 # Reading a brain's YAML description is kept apart so the core itself stays Eigen-only.
-add_library(klopfdog_brain_config config/config_file.cpp config/yaml_reader.cpp)
+add_library(klopfdog_brain_config config/config_file.cpp config/study_sets_file.cpp config/yaml_reader.cpp)
 target_link_libraries(klopfdog_brain_config PUBLIC klopfdog_core yaml-cpp)
 klopfdog_warnings(klopfdog_brain_config)

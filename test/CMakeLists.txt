@@ -23,7 +23,7 @@ include(GoogleTest)
 
 klopfdog_gtest(test_core
   SOURCES core/test_network.cpp core/test_acquisition.cpp core/test_config_file.cpp
-          core/test_weights_file.cpp core/test_protocol.cpp
+          core/test_weights_file.cpp core/test_protocol.cpp core/test_study_sets.cpp
   LIBS klopfdog_brain_config
   LABELS core)
 

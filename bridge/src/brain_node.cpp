@@ -33,6 +33,8 @@ BrainNode::BrainNode(const core::BrainConfig& config, BrainSink& sink)
       sink_(sink),
       network_(config_),
       sampler_(config_.period_ms, static_cast<int>(config_.inputs.size())),
+      initial_network_(network_),
+      initial_sampler_(sampler_),
       stimuli_(config_.inputs.size(), 0.0),
       previous_sample_(config_.inputs.size(), 0.0) {
   for (const auto& input : config_.inputs) frame_index_.push_back(stimulus_index(input));
@@ -80,6 +82,17 @@ void BrainNode::on_frame(const lcmt_sensor_frame& frame) noexcept {
   fill_state(frame, selected);
   sink_.brain_state(state_);
   ++step_;
+}
+
+void BrainNode::take_over(const BrainNode& previous) noexcept {
+  step_ = previous.step_;
+  last_frame_number_ = previous.last_frame_number_;
+  last_utime_ = previous.last_utime_;
+  network_ = initial_network_;  // same shapes: Eigen copies in place
+  sampler_ = initial_sampler_;
+  std::fill(previous_sample_.begin(), previous_sample_.end(), 0.0);
+  stepped_ = false;
+  restarted_ = false;
 }
 
 void BrainNode::pick_inputs(const lcmt_sensor_frame& frame) noexcept {

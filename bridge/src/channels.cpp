@@ -36,6 +36,9 @@ Channels::Channels(std::string_view dog) {
   brain_heartbeat = channel_for(dog, kBrainHeartbeatChannel);
   body_heartbeat = channel_for(dog, kBodyHeartbeatChannel);
   link_health = channel_for(dog, kLinkHealthChannel);
+  brain_select = channel_for(dog, kBrainSelectChannel);
+  brain_installed = channel_for(dog, kBrainInstalledChannel);
+  study_trial = channel_for(dog, kStudyTrialChannel);
 }
 
 }  // namespace klopfdog::bridge

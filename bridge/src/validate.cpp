@@ -140,6 +140,47 @@ const char* validate(const lcmt_brain_state& m) noexcept {
 
 namespace {
 
+bool is_plain_name(const std::string& name) noexcept {
+  if (name.size() > kNameCapacity) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// The one behaviour a finding-US trial installs, or "" for training.
+const char* check_phase_action(std::int8_t phase, const std::string& action) noexcept {
+  if (phase == lcmt_brain_select::PHASE_TRAINING) return action.empty() ? nullptr : "an action given for training";
+  if (phase != lcmt_brain_select::PHASE_FINDING_US) return "unknown phase";
+  actions::Action parsed = actions::kNone;
+  if (!actions::parse_action(action.c_str(), &parsed) || parsed == actions::kNone) return "finding US needs an action";
+  return nullptr;
+}
+
+}  // namespace
+
+const char* validate(const lcmt_brain_select& m) noexcept {
+  if (m.schema_version != lcmt_brain_select::SCHEMA_VERSION) return "unknown schema_version";
+  if (m.utime < 0 || m.request < 0) return "negative utime or request";
+  if (m.set.empty() || !is_plain_name(m.set)) return "set name empty, too long or not plain";
+  if (!is_plain_name(m.action)) return "action name too long or not plain";
+  return check_phase_action(m.phase, m.action);
+}
+
+const char* validate(const lcmt_brain_installed& m) noexcept {
+  if (m.schema_version != lcmt_brain_installed::SCHEMA_VERSION) return "unknown schema_version";
+  if (m.utime < 0 || m.request < -1 || m.after_frame_number < -1) return "negative utime, request or frame";
+  if (m.set.empty() || !is_plain_name(m.set) || !is_plain_name(m.action)) return "set or action name not plain";
+  if (m.accepted && !m.reason.empty()) return "a reason given for an accepted install";
+  if (m.reason.size() > kTextCapacity || m.config.size() > kTextCapacity || m.us.size() > kTextCapacity) {
+    return "reason, config or us too long";
+  }
+  return m.accepted ? check_phase_action(m.phase, m.action) : nullptr;
+}
+
+namespace {
+
 void reserve_name(std::string& name) { name.reserve(kNameCapacity); }
 
 }  // namespace
@@ -205,6 +246,22 @@ void prepare(lcmt_brain_state& m) {
   m.net_weight.reserve(core::kMaxNeurons);
   m.excitatory.reserve(core::kMaxNeurons);
   m.inhibitory.reserve(core::kMaxNeurons);
+}
+
+void prepare(lcmt_brain_select& m) {
+  m = lcmt_brain_select{};
+  m.schema_version = lcmt_brain_select::SCHEMA_VERSION;
+  m.set.reserve(kNameCapacity);
+  m.action.reserve(kNameCapacity);
+}
+
+void prepare(lcmt_brain_installed& m) {
+  m = lcmt_brain_installed{};
+  m.schema_version = lcmt_brain_installed::SCHEMA_VERSION;
+  m.request = -1;
+  m.after_frame_number = -1;
+  for (auto* name : {&m.set, &m.action}) name->reserve(kNameCapacity);
+  for (auto* text : {&m.reason, &m.config, &m.us}) text->reserve(kTextCapacity);
 }
 
 }  // namespace klopfdog::bridge

@@ -22,6 +22,11 @@ klopfdog_bridge_gtest(test_bridge_no_allocation
   LIBS klopfdog_brain_node klopfdog_brain_config klopfdog_test_support
   LABELS bridge realtime)
 
+klopfdog_gtest(test_study_brain
+  SOURCES test_study_brain.cpp
+  LIBS klopfdog_brain_node klopfdog_brain_config
+  LABELS bridge study)
+
 klopfdog_bridge_gtest(test_bridge_brain_process
   SOURCES test_bridge_brain_process.cpp
   LIBS klopfdog_bridge
@@ -35,7 +40,7 @@ set_tests_properties(bridge.brain_links_no_simulator PROPERTIES LABELS bridge)
 
 # lcm-spy finds every klopfdog type in the jar the build makes (no window needed).
 add_test(NAME bridge.lcm_spy_finds_types COMMAND ${CMAKE_SOURCE_DIR}/tools/lcm-spy.sh --check)
-set_tests_properties(bridge.lcm_spy_finds_types PROPERTIES LABELS bridge PASS_REGULAR_EXPRESSION "decode 9 klopfdog LCM types"
+set_tests_properties(bridge.lcm_spy_finds_types PROPERTIES LABELS bridge PASS_REGULAR_EXPRESSION "decode 11 klopfdog LCM types"
                      ENVIRONMENT KLOPFDOG_LCMTYPES_JAR=${CMAKE_BINARY_DIR}/share/java/klopfdog-lcmtypes.jar)
 
 # In a network namespace of its own (only a downed loopback: no route at all) the

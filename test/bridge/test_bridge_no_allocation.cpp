@@ -7,6 +7,7 @@
 #include "allocation_counter.hpp"
 #include "klopfdog/bridge/body_link.hpp"
 #include "klopfdog/bridge/brain_node.hpp"
+#include "klopfdog/bridge/study_brain.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "lcm_test_support.hpp"
 
@@ -65,6 +66,57 @@ TEST(BridgeNoAllocation, DecodeStepEncodeAllocatesNothing) {
   EXPECT_EQ(sink.states, 1000);
   EXPECT_EQ(sink.commands, 1000);
   EXPECT_GT(sink.events, 100);
+}
+
+// A study brain's set swaps: each BRAIN_SELECT is decoded, installs a prepared
+// brain afresh and its answer is encoded, between frames, all without allocating.
+TEST(BridgeNoAllocation, StudyBrainSwapsAllocateNothing) {
+  const auto sets = core::load_study_sets(test::config_path("study-sets.yaml"));
+  bridge::Transport transport(test::test_url(7724));
+  bridge::Publisher publisher(transport);
+  CountingSink sink(publisher);
+  bridge::StudyBrain brain(sets, sink);
+  bridge::Inbox<lcmt_sensor_frame> frames_in(nullptr, "SENSOR_FRAME", [&](const lcmt_sensor_frame& f) { brain.on_frame(f); });
+  long long accepted = 0;
+  bridge::Inbox<lcmt_brain_select> selects_in(nullptr, "BRAIN_SELECT", [&](const lcmt_brain_select& r) {
+    const auto& answer = brain.select(r);
+    accepted += answer.accepted ? 1 : 0;
+    (void)publisher.encode(answer);
+  });
+  // Every set's training and each behaviour alone, round and round.
+  std::vector<std::vector<std::uint8_t>> selects;
+  for (const auto& set : sets.sets) {
+    std::vector<std::pair<std::int8_t, std::string>> variants{{lcmt_brain_select::PHASE_TRAINING, ""}};
+    for (const auto& neuron : set.finding.neurons) variants.emplace_back(lcmt_brain_select::PHASE_FINDING_US, neuron.action);
+    for (const auto& [phase, action] : variants) {
+      lcmt_brain_select select;
+      bridge::prepare(select);
+      select.request = static_cast<std::int64_t>(selects.size());
+      select.set = set.name;
+      select.phase = phase;
+      select.action = action;
+      auto& bytes = selects.emplace_back(static_cast<std::size_t>(select.getEncodedSize()));
+      select.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    }
+  }
+  const auto frames = scripted_frames(3000);
+  const auto run = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (i % 50 == 0) {
+        const auto& select = selects[(i / 50) % selects.size()];
+        selects_in.accept(select.data(), select.size());
+      }
+      frames_in.accept(frames[i].data(), frames[i].size());
+    }
+  };
+  run(0, 50 * selects.size());  // every prepared brain has run once
+  AllocationScope scope;
+  run(50 * selects.size(), frames.size());
+  EXPECT_EQ(scope.count(), 0) << "malloc counted: " << test::counts_malloc();
+  EXPECT_EQ(selects.size(), 8u) << "2 sets x (training + 3 behaviours alone)";
+  EXPECT_EQ(accepted, 60) << "every select accepted";
+  EXPECT_EQ(brain.installs(), 60);
+  EXPECT_GT(sink.states, 900);
 }
 
 // The whole live path over LCM: the body publishes frames, the brain handles them

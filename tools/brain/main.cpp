@@ -4,6 +4,7 @@
 //
 //   klopfdog brain --config BRAIN.yaml [--weights FILE] [--save-every S] [--dog NAME] [--lcm-url URL]
 //   klopfdog brain --config BRAIN.yaml --replay LOG [--check] [--weights FILE] [--dog NAME]
+//   klopfdog brain --study-sets SETS.yaml [--dog NAME] [--lcm-url URL]     (swaps sets on BRAIN_SELECT)
 #include <csignal>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "cli.hpp"
 #include "klopfdog/bridge/brain_node.hpp"
 #include "klopfdog/bridge/brain_replay.hpp"
+#include "klopfdog/bridge/study_brain.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/core/weights_file.hpp"
 #include "klopfdog/robot/stimuli.hpp"
@@ -26,7 +28,10 @@ using namespace klopfdog;
 constexpr const char* kUsage =
     "usage: klopfdog brain --config BRAIN.yaml [--weights FILE] [--save-every S] [--dog NAME] [--lcm-url URL]\n"
     "       klopfdog brain --config BRAIN.yaml --replay LOG [--check] [--weights FILE] [--dog NAME]\n"
+    "       klopfdog brain --study-sets SETS.yaml [--replay LOG [--check]] [--dog NAME] [--lcm-url URL]\n"
     "\n"
+    "  --study-sets F   a study brain: installs the behaviour sets of F (config/study-sets.yaml) when the\n"
+    "                   experimenter's console asks on BRAIN_SELECT, each afresh (docs/study.md); no --weights\n"
     "  --weights FILE   read at start when it exists (a bad file is refused), written every --save-every\n"
     "                   seconds of message time and at exit\n"
     "  --save-every S   seconds of message time between saves (default 60; 0 saves at exit only)\n"
@@ -42,6 +47,7 @@ void request_stop(int) { stop_requested = 1; }
 
 struct Options {
   std::string config_path;
+  std::string study_sets_path;
   std::string weights_path;
   double save_every_s = 60.0;
   std::string dog;
@@ -52,11 +58,42 @@ struct Options {
 
 std::vector<std::string> to_strings(auto names) { return {names.begin(), names.end()}; }
 
+void check_for_body(const core::BrainConfig& config, const std::string& path) {
+  core::check_names_for_body(config, path, to_strings(hal::kBrainActions), to_strings(hal::kStimulusNames));
+}
+
 core::BrainConfig load_config_for_body(const std::string& path) {
   auto config = core::load_brain_config(path);
-  core::check_names_for_body(config, path, to_strings(hal::kBrainActions), to_strings(hal::kStimulusNames));
+  check_for_body(config, path);
   return config;
 }
+
+core::StudySets load_study_sets_for_body(const std::string& path) {
+  auto sets = core::load_study_sets(path);
+  const auto folder = std::filesystem::path(path).parent_path();
+  for (const auto& set : sets.sets) {
+    check_for_body(set.training, (folder / set.training_file).string());
+    check_for_body(set.finding, (folder / set.finding_file).string());
+  }
+  return sets;
+}
+
+// The brain the frames go to: one configuration, or a study brain whose set the
+// experimenter swaps on BRAIN_SELECT.
+class LiveBrain {
+ public:
+  LiveBrain(const core::BrainConfig* config, const core::StudySets* sets, bridge::BrainSink& sink) {
+    if (sets) study_.emplace(*sets, sink);
+    else single_.emplace(*config, sink);
+  }
+  void on_frame(const lcmt_sensor_frame& frame) noexcept { study_ ? study_->on_frame(frame) : single_->on_frame(frame); }
+  bridge::BrainNode& active() noexcept { return study_ ? study_->active() : *single_; }
+  bridge::StudyBrain* study() noexcept { return study_ ? &*study_ : nullptr; }
+
+ private:
+  std::optional<bridge::BrainNode> single_;
+  std::optional<bridge::StudyBrain> study_;
+};
 
 // Saves the weights every `every_s` seconds of message time. A timeline that
 // restarts (utime backwards) restarts the interval too.
@@ -94,10 +131,11 @@ class WeightsSaver {
   bool started_ = false;
 };
 
-int replay(const Options& options, const core::BrainConfig& config) {
+int replay(const Options& options, const core::BrainConfig* config, const core::StudySets* sets) {
   const bridge::Channels channels(options.dog);
-  const auto result = bridge::replay_log(options.replay_log, config, channels, options.weights_path,
-                                         options.check ? nullptr : &std::cout);
+  const auto result = sets ? bridge::replay_study_log(options.replay_log, *sets, channels)
+                           : bridge::replay_log(options.replay_log, *config, channels, options.weights_path,
+                                                options.check ? nullptr : &std::cout);
   if (!options.check) return cli::kExitOk;
   const auto difference = bridge::compare_brain_states(result);
   if (!difference.empty()) {
@@ -110,26 +148,31 @@ int replay(const Options& options, const core::BrainConfig& config) {
   return cli::kExitOk;
 }
 
-int run_live(const Options& options, const core::BrainConfig& config, bool start_from_weights) {
+int run_live(const Options& options, const core::BrainConfig* config, const core::StudySets* sets,
+             bool start_from_weights) {
   const bridge::Channels channels(options.dog);
   bridge::Transport transport(bridge::resolve_lcm_url(options.lcm_url));
   bridge::Publisher publisher(transport);
   bridge::LcmBrainSink sink(publisher, channels);
-  bridge::BrainNode brain(config, sink);
-  if (start_from_weights) core::load_weights(brain.network(), config, options.weights_path);
-  WeightsSaver saver(config, options.weights_path, options.save_every_s);
+  LiveBrain live(config, sets, sink);
+  auto& brain = live.active();  // a study brain has no weights file, so `brain` is only the first
+  if (start_from_weights) core::load_weights(brain.network(), *config, options.weights_path);
+  WeightsSaver saver(brain.config(), options.weights_path, options.save_every_s);
 
   const char* problem = "";
   auto last_heartbeat = std::chrono::steady_clock::now();
   std::optional<bridge::Inbox<lcmt_sensor_frame>> frames;
+  std::optional<bridge::Inbox<lcmt_brain_select>> selects;
   const auto send_heartbeat = [&](std::int8_t state) {
-    publisher.publish(channels.brain_heartbeat, brain.heartbeat(frames->counters(), state, problem));
+    auto counters = frames->counters();  // the heartbeat counts what arrived on every channel heard
+    if (selects) counters += selects->counters();
+    publisher.publish(channels.brain_heartbeat, live.active().heartbeat(counters, state, problem));
     last_heartbeat = std::chrono::steady_clock::now();
   };
   frames.emplace(
       &transport, channels.sensor_frame,
       [&](const lcmt_sensor_frame& frame) {
-        brain.on_frame(frame);
+        live.on_frame(frame);
         send_heartbeat(lcmt_heartbeat::STATE_RUNNING);  // the ack, after the step's messages
         saver.on_time(brain.network(), frame.utime, brain.last_frame_restarted());
       },
@@ -139,8 +182,23 @@ int run_live(const Options& options, const core::BrainConfig& config, bool start
       },
       "klopfdog brain");
 
-  std::fprintf(stderr, "klopfdog brain: listening on %s (%s), %zu inputs, %zu actions\n", transport.url().c_str(),
-               channels.sensor_frame.c_str(), config.inputs.size(), config.neurons.size());
+  if (auto* study = live.study()) {
+    selects.emplace(
+        &transport, channels.brain_select,
+        [&, study](const lcmt_brain_select& request) {
+          const auto& answer = study->select(request);
+          publisher.publish(channels.brain_installed, answer);
+          std::fprintf(stderr, "klopfdog brain: request %lld: %s %s %s%s%s\n", static_cast<long long>(request.request),
+                       answer.accepted ? "installed" : "refused, runs on with", answer.set.c_str(),
+                       answer.action.empty() ? "training" : answer.action.c_str(), answer.accepted ? "" : ": ",
+                       answer.reason.c_str());
+        },
+        [&](const char* why) { problem = why; }, "klopfdog brain");
+    publisher.publish(channels.brain_installed, study->announcement());
+  }
+  std::fprintf(stderr, "klopfdog brain: listening on %s (%s), %d inputs, %d actions%s\n", transport.url().c_str(),
+               channels.sensor_frame.c_str(), brain.network().inputs(), brain.network().neurons(),
+               sets ? ", study sets on BRAIN_SELECT" : "");
   send_heartbeat(lcmt_heartbeat::STATE_STARTING);
   while (!stop_requested) {
     if (transport.handle(static_cast<int>(kIdleHeartbeat.count())) < 0) {
@@ -153,7 +211,7 @@ int run_live(const Options& options, const core::BrainConfig& config, bool start
   }
   send_heartbeat(lcmt_heartbeat::STATE_SHUTTING_DOWN);
   const bool saved = saver.save(brain.network());
-  std::fprintf(stderr, "klopfdog brain: stopped after %lld steps%s\n", brain.steps(),
+  std::fprintf(stderr, "klopfdog brain: stopped after %lld steps%s\n", live.active().steps(),
                options.weights_path.empty() ? "" : saved ? ", weights saved" : ", weights NOT saved");
   return saved ? cli::kExitOk : cli::kExitFailure;
 }
@@ -161,6 +219,7 @@ int run_live(const Options& options, const core::BrainConfig& config, bool start
 Options parse(cli::Arguments& args) {
   Options options;
   options.config_path = args.option("config", "");
+  options.study_sets_path = args.option("study-sets", "");
   options.weights_path = args.option("weights", "");
   options.save_every_s = std::stod(args.option("save-every", "60"));
   options.dog = args.option("dog", "");
@@ -168,7 +227,12 @@ Options parse(cli::Arguments& args) {
   options.replay_log = args.option("replay", "");
   options.check = args.flag("check");
   if (!args.positional().empty()) throw cli::UsageError("unexpected argument");
-  if (options.config_path.empty()) throw cli::UsageError("--config BRAIN.yaml is required");
+  if (options.config_path.empty() == options.study_sets_path.empty())
+    throw cli::UsageError("give either --config BRAIN.yaml or --study-sets SETS.yaml");
+  if (!options.study_sets_path.empty() && !options.replay_log.empty() && !options.check)
+    throw cli::UsageError("--replay with --study-sets needs --check (a study brain has no single trace)");
+  if (!options.study_sets_path.empty() && !options.weights_path.empty())
+    throw cli::UsageError("--weights does not go with --study-sets: every installed set starts afresh");
   if (options.save_every_s < 0) throw cli::UsageError("--save-every must be >= 0");
   if (!bridge::valid_dog_name(options.dog)) throw cli::UsageError("bad --dog name: use 1 to 32 of A-Z a-z 0-9 _ -");
   return options;
@@ -180,6 +244,7 @@ int main(int argc, char** argv) {
   cli::Arguments args(argc, argv);
   Options options;
   std::optional<core::BrainConfig> config;
+  std::optional<core::StudySets> sets;
   bool start_from_weights = false;
   try {
     if (args.flag("help")) {
@@ -187,7 +252,8 @@ int main(int argc, char** argv) {
       return cli::kExitOk;
     }
     options = parse(args);
-    config = load_config_for_body(options.config_path);
+    if (!options.study_sets_path.empty()) sets = load_study_sets_for_body(options.study_sets_path);
+    else config = load_config_for_body(options.config_path);
     if (!options.weights_path.empty() && options.replay_log.empty() && std::filesystem::exists(options.weights_path)) {
       core::Network check(*config);  // refuse a bad file now, with exit 2, before anything runs
       core::load_weights(check, *config, options.weights_path);
@@ -207,8 +273,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
-    if (!options.replay_log.empty()) return replay(options, *config);
-    return run_live(options, *config, start_from_weights);
+    if (!options.replay_log.empty()) return replay(options, config ? &*config : nullptr, sets ? &*sets : nullptr);
+    return run_live(options, config ? &*config : nullptr, sets ? &*sets : nullptr, start_from_weights);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "klopfdog brain: %s\n", error.what());
     return cli::kExitFailure;

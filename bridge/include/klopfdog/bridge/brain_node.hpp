@@ -56,7 +56,13 @@ class BrainNode {
   // the receiving side's counters.
   const lcmt_heartbeat& heartbeat(const InboxCounters& counters, std::int8_t state, const char* text) noexcept;
 
+  // Starts this brain afresh (initial weights, no history) to take over from
+  // `previous`, the brain that ran until now (a study brain's set swap; may be this
+  // one): the step count and the last frame acked carry on. Allocates nothing.
+  void take_over(const BrainNode& previous) noexcept;
+
   core::Network& network() noexcept { return network_; }
+  const core::Network& network() const noexcept { return network_; }
   const core::BrainConfig& config() const noexcept { return config_; }
   long long steps() const noexcept { return step_; }
   long long restarts() const noexcept { return restarts_; }
@@ -76,6 +82,8 @@ class BrainNode {
   BrainSink& sink_;
   core::Network network_;
   core::PeriodSampler sampler_;
+  core::Network initial_network_;  // copied back by take_over()
+  core::PeriodSampler initial_sampler_;
   std::vector<int> frame_index_;        // for each config input, its index in the frame's stimuli
   std::vector<actions::Action> action_of_neuron_;
   std::vector<double> stimuli_;         // this frame's values of the config's inputs

@@ -11,6 +11,7 @@
 
 #include "klopfdog/bridge/channels.hpp"
 #include "klopfdog/core/brain_config.hpp"
+#include "klopfdog/core/study_sets.hpp"
 
 namespace klopfdog::bridge {
 
@@ -31,6 +32,14 @@ struct ReplayResult {
 // `trace`, writes the core's CSV trace (core::write_trace_row) of every step.
 ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& config, const Channels& channels,
                         const std::string& weights_path, std::ostream* trace);
+
+// A study session's log into a fresh study brain (`klopfdog brain --study-sets`):
+// the brain installs each set where the live one did, after the frame each
+// accepted BRAIN_INSTALLED names. The replay starts at the first of them (the
+// brain's announcement when the log began before the brain), so only the brain
+// states of later frames are kept from the log. Throws ReplayError when the log
+// cannot be read or holds no accepted install.
+ReplayResult replay_study_log(const std::string& log_path, const core::StudySets& sets, const Channels& channels);
 
 // "" when the sequences are identical; otherwise where they first differ.
 std::string compare_brain_states(const ReplayResult& result);

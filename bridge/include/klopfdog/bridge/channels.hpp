@@ -17,6 +17,9 @@ inline constexpr std::string_view kTrainerCommandChannel = "TRAINER_COMMAND";  /
 inline constexpr std::string_view kBrainHeartbeatChannel = "BRAIN_HEARTBEAT";  // brain -> body, lcmt_heartbeat (the ack)
 inline constexpr std::string_view kBodyHeartbeatChannel = "BODY_HEARTBEAT";    // body, lcmt_heartbeat
 inline constexpr std::string_view kLinkHealthChannel = "LINK_HEALTH";          // body (ers7 backend), lcmt_link_health
+inline constexpr std::string_view kBrainSelectChannel = "BRAIN_SELECT";        // console -> study brain, lcmt_brain_select
+inline constexpr std::string_view kBrainInstalledChannel = "BRAIN_INSTALLED";  // study brain, lcmt_brain_installed
+inline constexpr std::string_view kStudyTrialChannel = "STUDY_TRIAL";          // experimenter's marks, lcmt_trainer_command
 
 // A dog name: 1..32 of [A-Za-z0-9_-]. Empty means "no prefix".
 bool valid_dog_name(std::string_view dog);
@@ -35,6 +38,9 @@ struct Channels {
   std::string brain_heartbeat;
   std::string body_heartbeat;
   std::string link_health;
+  std::string brain_select;
+  std::string brain_installed;
+  std::string study_trial;
 };
 
 }  // namespace klopfdog::bridge

@@ -27,6 +27,15 @@ struct InboxCounters {
   long long invalid = 0;     // decoded, but validate() refused it
 
   long long malformed() const noexcept { return oversized + truncated + wrong_type; }
+  InboxCounters& operator+=(const InboxCounters& other) noexcept {
+    received += other.received;
+    accepted += other.accepted;
+    oversized += other.oversized;
+    truncated += other.truncated;
+    wrong_type += other.wrong_type;
+    invalid += other.invalid;
+    return *this;
+  }
   long long dropped() const noexcept { return malformed() + invalid; }
 };
 

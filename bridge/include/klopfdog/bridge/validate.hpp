@@ -8,6 +8,8 @@
 
 #include "klopfdog/lcmt_action_command.hpp"
 #include "klopfdog/lcmt_action_event.hpp"
+#include "klopfdog/lcmt_brain_installed.hpp"
+#include "klopfdog/lcmt_brain_select.hpp"
 #include "klopfdog/lcmt_brain_state.hpp"
 #include "klopfdog/lcmt_heartbeat.hpp"
 #include "klopfdog/lcmt_sensor_frame.hpp"
@@ -30,6 +32,8 @@ template <> struct MaxBytes<lcmt_stimulus_event> { static constexpr std::size_t 
 template <> struct MaxBytes<lcmt_trainer_command> { static constexpr std::size_t value = 1024; };
 template <> struct MaxBytes<lcmt_heartbeat> { static constexpr std::size_t value = 1024; };
 template <> struct MaxBytes<lcmt_brain_state> { static constexpr std::size_t value = 64 * 1024; };
+template <> struct MaxBytes<lcmt_brain_select> { static constexpr std::size_t value = 256; };
+template <> struct MaxBytes<lcmt_brain_installed> { static constexpr std::size_t value = 1024; };
 
 const char* validate(const lcmt_sensor_frame& message) noexcept;
 const char* validate(const lcmt_action_command& message) noexcept;
@@ -38,6 +42,8 @@ const char* validate(const lcmt_stimulus_event& message) noexcept;
 const char* validate(const lcmt_trainer_command& message) noexcept;
 const char* validate(const lcmt_heartbeat& message) noexcept;
 const char* validate(const lcmt_brain_state& message) noexcept;
+const char* validate(const lcmt_brain_select& message) noexcept;
+const char* validate(const lcmt_brain_installed& message) noexcept;
 
 void prepare(lcmt_sensor_frame& message);
 void prepare(lcmt_action_command& message);
@@ -47,5 +53,7 @@ void prepare(lcmt_trainer_command& message);
 void prepare(lcmt_heartbeat& message);
 // Reserves for the largest brain (core::kMaxInputs x core::kMaxNeurons).
 void prepare(lcmt_brain_state& message);
+void prepare(lcmt_brain_select& message);
+void prepare(lcmt_brain_installed& message);
 
 }  // namespace klopfdog::bridge

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "klopfdog/core/brain_config.hpp"
+#include "klopfdog/core/study_sets.hpp"
 
 namespace klopfdog::core {
 
@@ -25,6 +26,10 @@ class ConfigError : public std::runtime_error {
 
 BrainConfig load_brain_config(const std::string& path);
 BrainConfig parse_brain_config(const std::string& yaml_text, const std::string& name_for_errors);
+
+// Reads a study-sets file and every configuration it names (paths relative to the
+// file), with the file, line and key of the first problem.
+StudySets load_study_sets(const std::string& path);
 
 // A brain that drives a body may only name what that body has. Throws ConfigError.
 void check_names_for_body(const BrainConfig& config, const std::string& file,
