@@ -11,7 +11,7 @@ add_executable(klopfdog klopfdog.cpp)
 target_compile_definitions(klopfdog PRIVATE KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")
 klopfdog_warnings(klopfdog)
 
-add_library(klopfdog_cli STATIC cli/cli.cpp)
+add_library(klopfdog_cli STATIC cli/cli.cpp cli/terminal.cpp)
 target_include_directories(klopfdog_cli PUBLIC cli)
 klopfdog_warnings(klopfdog_cli)
 
@@ -82,3 +82,9 @@ target_compile_definitions(klopfdog-plot-brain PRIVATE KLOPFDOG_PLOT_PYTHON="${K
 
 klopfdog_command(study-report study_report/main.cpp)
 target_link_libraries(klopfdog-study-report PRIVATE klopfdog_study_tools klopfdog_bridge klopfdog_cli)
+
+# The experimenter's console for a study with people and a real or emulated dog: no
+# simulator, only the bridge and the trial marks.
+klopfdog_command(study-console study_console/main.cpp study_console/experimenter.cpp)
+target_link_libraries(klopfdog-study-console PRIVATE klopfdog_bridge klopfdog_study_table klopfdog_cli)
+target_compile_definitions(klopfdog-study-console PRIVATE KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")

@@ -85,7 +85,7 @@ void BrainNode::on_frame(const lcmt_sensor_frame& frame) noexcept {
 }
 
 void BrainNode::take_over(const BrainNode& previous) noexcept {
-  step_ = previous.step_;
+  step_ = 0;
   last_frame_number_ = previous.last_frame_number_;
   last_utime_ = previous.last_utime_;
   network_ = initial_network_;  // same shapes: Eigen copies in place

@@ -1,6 +1,6 @@
 // The study brain swaps behaviour sets when asked on BRAIN_SELECT: each install
 // starts afresh, a bad request is refused and the running brain goes on, and the
-// step count and the frame acked carry across a swap.
+// frame acked carries across a swap.
 #include <gtest/gtest.h>
 
 #include "klopfdog/bridge/study_brain.hpp"
@@ -82,7 +82,7 @@ TEST_F(StudyBrainTest, StartsWithTheStartSetsTrainingBrainAndAnnouncesIt) {
 TEST_F(StudyBrainTest, AFindingTrialRunsOneBehaviourAloneAndTrainingStartsAfresh) {
   train_sit();
   ASSERT_GT(back_middle_to_sit(), 0.5) << "the natural set learned the button";
-  const auto steps = brain_.active().steps();
+  ASSERT_GT(brain_.active().steps(), 100);
   const auto& found = brain_.select(request(7, "unnatural", kFinding, "sit"));
   EXPECT_TRUE(found.accepted);
   EXPECT_EQ(found.request, 7);
@@ -91,7 +91,7 @@ TEST_F(StudyBrainTest, AFindingTrialRunsOneBehaviourAloneAndTrainingStartsAfresh
   EXPECT_EQ(found.after_frame_number, frame_ - 4) << "installed after the last frame handled";
   EXPECT_EQ(bridge::validate(found), nullptr);
   EXPECT_EQ(brain_.active().network().neurons(), 1);
-  EXPECT_EQ(brain_.active().steps(), steps) << "the step count carries on";
+  EXPECT_EQ(brain_.active().steps(), 0) << "the installed brain counts its steps afresh";
   EXPECT_EQ(brain_.active().last_frame_number(), frame_ - 4) << "the ack carries on";
 
   feed(0.5, {"head"});  // the unnatural set's sit US, alone

@@ -4,10 +4,6 @@
 // a third-person view, the current action and the live weights. The session runs
 // at real time (or --speed X) and can be kept as a brain trace (--trace) and an
 // LCM log (--log).
-#include <poll.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +13,7 @@
 #include <thread>
 
 #include "cli.hpp"
+#include "terminal.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/sim/camera.hpp"
 #include "klopfdog/study/session_log.hpp"
@@ -44,38 +41,6 @@ const char* kUsage =
     "    F S B  start finding the US of forward / sit / backward (that behaviour alone; ends when it "
     "appears)\n"
     "    T      start training with the set;  E  end the trial, done;  X  end it, failed\n";
-
-// Puts the terminal in raw mode for the life of the object.
-class RawTerminal {
- public:
-  RawTerminal() : active_(::isatty(0) == 1) {
-    if (!active_) return;
-    ::tcgetattr(0, &saved_);
-    termios raw = saved_;
-    raw.c_lflag &= static_cast<tcflag_t>(~(ICANON | ECHO));
-    raw.c_cc[VMIN] = 0;
-    raw.c_cc[VTIME] = 0;
-    ::tcsetattr(0, TCSANOW, &raw);
-    std::fputs("\x1b[?25l\x1b[2J", stdout);
-  }
-  ~RawTerminal() {
-    std::fputs("\x1b[0m\x1b[?25h\n", stdout);
-    if (active_) ::tcsetattr(0, TCSANOW, &saved_);
-  }
-  RawTerminal(const RawTerminal&) = delete;
-  RawTerminal& operator=(const RawTerminal&) = delete;
-
- private:
-  bool active_;
-  termios saved_{};
-};
-
-int read_key() {
-  pollfd fd{0, POLLIN, 0};
-  if (::poll(&fd, 1, 0) <= 0) return -1;
-  unsigned char c = 0;
-  return ::read(0, &c, 1) == 1 ? c : -1;
-}
 
 // What the person's hands hold now; each key flips one.
 struct Hands {
@@ -269,7 +234,7 @@ class Session {
   // Runs at `speed` times real time until 'q' or `seconds` of simulated time.
   void run(const Options& o) {
     tools::TerminalView view(o.ascii);
-    RawTerminal terminal;
+    cli::RawTerminal terminal(true);
     const auto wall_start = std::chrono::steady_clock::now();
     int updates = 0;
     for (bool running = true; running;) {
@@ -286,7 +251,7 @@ class Session {
  private:
   bool read_keys() {
     bool running = true;
-    for (int key = read_key(); key >= 0; key = read_key()) {
+    for (int key = cli::read_key(); key >= 0; key = cli::read_key()) {
       if (key == 'q') running = false;
       const bool used = (experimenter_ && experimenter_->key(key)) || apply_key(key, hands_, *top_);
       if (used) last_key_ = key == ' ' ? std::string("space") : std::string(1, static_cast<char>(key));

@@ -56,9 +56,10 @@ class BrainNode {
   // the receiving side's counters.
   const lcmt_heartbeat& heartbeat(const InboxCounters& counters, std::int8_t state, const char* text) noexcept;
 
-  // Starts this brain afresh (initial weights, no history) to take over from
-  // `previous`, the brain that ran until now (a study brain's set swap; may be this
-  // one): the step count and the last frame acked carry on. Allocates nothing.
+  // Starts this brain afresh (initial weights, no history, steps counted from 0) to
+  // take over from `previous`, the brain that ran until now (a study brain's set
+  // swap; may be this one): only the last frame acked carries on, so the body's
+  // lockstep and watchdog see no gap. Allocates nothing.
   void take_over(const BrainNode& previous) noexcept;
 
   core::Network& network() noexcept { return network_; }
