@@ -30,6 +30,17 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/chain_fixture.cmake
      "foreach(t IN LISTS test_ers7_chain_TESTS)\n  set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED multicast_route)\nendforeach()\n")
 
+# Study mode with a person and the emulated dog: console, study brain, body and emulator.
+klopfdog_gtest(test_ers7_study
+  SOURCES test_ers7_study.cpp
+  LIBS klopfdog_bridge
+  LABELS ers7 study bridge)
+add_dependencies(test_ers7_study klopfdog-body klopfdog-brain klopfdog-ers7-emulator klopfdog-study-console
+                 klopfdog-study-report)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/study_fixture.cmake)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/study_fixture.cmake
+     "foreach(t IN LISTS test_ers7_study_TESTS)\n  set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED multicast_route)\nendforeach()\n")
+
 # libFuzzer on the protocol decoder, built by clang (Debian's clang and libclang-rt-14-dev)
 # apart from the build's own compiler; ctest runs it for 5 s (docs/protocol.md has the long run).
 find_program(KLOPFDOG_CLANGXX NAMES clang++-14 clang++)
