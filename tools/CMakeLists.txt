@@ -70,8 +70,14 @@ target_compile_definitions(klopfdog-experiment PRIVATE KLOPFDOG_VERSION="${KLOPF
 klopfdog_command(merge merge/main.cpp)
 target_link_libraries(klopfdog-merge PRIVATE klopfdog_study_tools klopfdog_cli)
 
+add_library(klopfdog_experimenter STATIC study_console/experimenter.cpp)
+target_include_directories(klopfdog_experimenter PUBLIC study_console)
+target_link_libraries(klopfdog_experimenter PUBLIC klopfdog_lcmtypes klopfdog_hal klopfdog_study_table)
+klopfdog_warnings(klopfdog_experimenter)
+
 klopfdog_command(teach teach/main.cpp teach/terminal_view.cpp)
-target_link_libraries(klopfdog-teach PRIVATE klopfdog_study klopfdog_brain_config klopfdog_cli klopfdog::opencv)
+target_link_libraries(klopfdog-teach PRIVATE klopfdog_study klopfdog_experimenter klopfdog_brain_config klopfdog_cli
+                      klopfdog::opencv)
 target_compile_definitions(klopfdog-teach PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
                            KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")
 
@@ -84,7 +90,7 @@ klopfdog_command(study-report study_report/main.cpp)
 target_link_libraries(klopfdog-study-report PRIVATE klopfdog_study_tools klopfdog_bridge klopfdog_cli)
 
 # The experimenter's console for a study with people and a real or emulated dog: no
-# simulator, only the bridge and the trial marks.
-klopfdog_command(study-console study_console/main.cpp study_console/experimenter.cpp)
-target_link_libraries(klopfdog-study-console PRIVATE klopfdog_bridge klopfdog_study_table klopfdog_cli)
+# simulator, only the bridge and the trial marks. teach --study shares its logic.
+klopfdog_command(study-console study_console/main.cpp)
+target_link_libraries(klopfdog-study-console PRIVATE klopfdog_experimenter klopfdog_bridge klopfdog_cli)
 target_compile_definitions(klopfdog-study-console PRIVATE KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")

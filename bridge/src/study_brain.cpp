@@ -6,38 +6,23 @@
 
 namespace klopfdog::bridge {
 
-namespace {
-
-// The trial CSV lists a set's US in this order (docs/study.md).
-const std::vector<std::string> kTrialActionOrder{"forward", "sit", "backward"};
-
-}  // namespace
-
 StudyBrain::StudyBrain(const core::StudySets& sets, BrainSink& sink) {
   prepare(answer_);
-  variants_.reserve(sets.sets.size() * (1 + core::kMaxNeurons));  // the Variants never move
-  for (const auto& set : sets.sets) {
-    add(set.name, lcmt_brain_select::PHASE_TRAINING, "", set.training_file, set.training, sink);
-    for (const auto& neuron : set.finding.neurons) {
-      add(set.name, lcmt_brain_select::PHASE_FINDING_US, neuron.action, set.finding_file,
-          core::finding_us_brain(set.finding, neuron.action), sink);
-    }
-  }
+  for (const auto& variant : core::study_variants(sets)) add(variant, sink);
   active_ = find(sets.sets.at(sets.start).name, lcmt_brain_select::PHASE_TRAINING, "");
 }
 
-void StudyBrain::add(const std::string& set, std::int8_t phase, const std::string& action, const std::string& config,
-                     const core::BrainConfig& brain, BrainSink& sink) {
+void StudyBrain::add(const core::StudyVariant& from, BrainSink& sink) {
   Variant variant;
-  variant.set = set;
-  variant.action = action;
-  variant.config = config;
-  variant.us = core::joined_us(brain, kTrialActionOrder);
-  variant.phase = phase;
-  if (variant.config.size() > kTextCapacity || variant.us.size() > kTextCapacity || set.size() > kNameCapacity) {
-    throw std::invalid_argument("study set '" + set + "': a name is too long for BRAIN_INSTALLED");
+  variant.set = from.set;
+  variant.action = from.action;
+  variant.config = from.config_file;
+  variant.us = from.us;
+  variant.phase = from.finding_us ? lcmt_brain_select::PHASE_FINDING_US : lcmt_brain_select::PHASE_TRAINING;
+  if (variant.config.size() > kTextCapacity || variant.us.size() > kTextCapacity || variant.set.size() > kNameCapacity) {
+    throw std::invalid_argument("study set '" + variant.set + "': a name is too long for BRAIN_INSTALLED");
   }
-  variant.node = std::make_unique<BrainNode>(brain, sink);
+  variant.node = std::make_unique<BrainNode>(from.brain, sink);
   variants_.push_back(std::move(variant));
 }
 

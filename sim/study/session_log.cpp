@@ -104,6 +104,8 @@ void SessionLog::mark(const std::string& note) {
   parts_->log.write(study_channel_, m);
 }
 
+std::int64_t SessionLog::last_frame_utime() const { return arena_.last_frame().utime; }
+
 void SessionLog::install_brain(const core::BrainConfig& brain) {
   arena_.install_brain(brain);
   parts_->brain_node = std::make_unique<bridge::BrainNode>(brain, parts_->sink);

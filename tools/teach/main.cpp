@@ -4,6 +4,7 @@
 // a third-person view, the current action and the live weights. The session runs
 // at real time (or --speed X) and can be kept as a brain trace (--trace) and an
 // LCM log (--log).
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,12 +14,12 @@
 #include <thread>
 
 #include "cli.hpp"
+#include "experimenter.hpp"
 #include "terminal.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/sim/camera.hpp"
 #include "klopfdog/study/session_log.hpp"
 #include "klopfdog/study/sim_arena.hpp"
-#include "klopfdog/study/study_marks.hpp"
 #include "klopfdog/study/trace.hpp"
 #include "terminal_view.hpp"
 
@@ -100,107 +101,64 @@ std::string held(const Hands& hands) {
   return text.empty() ? "nothing" : text;
 }
 
-// The experimenter's side of study mode: picks the behaviour set, installs the
-// trial's brain and marks each trial's start and end in the session's log.
-class Experimenter {
+// Study mode in the simulator: the shared experimenter (tools/study_console) with its
+// requests answered at once, in process, by installing the variant of the study sets
+// in the session's brain and log, as a study brain would over LCM.
+class InProcessStudy final : public tools::ExperimenterOutput {
  public:
-  Experimenter(study::SessionLog& log, int subject) : log_(log), subject_(subject) {
-    install(training_file());
+  InProcessStudy(study::SessionLog& log, int subject)
+      : log_(log),
+        variants_(core::study_variants(core::load_study_sets(std::string(KLOPFDOG_CONFIG_DIR) + "/study-sets.yaml"))),
+        experimenter_(subject, KLOPFDOG_VERSION, *this) {
+    experimenter_.begin(tools::Experimenter::Clock::now());
   }
 
-  bool key(int key) {
-    switch (key) {
-      case 'N':
-        set_ = "natural";
-        install(training_file());
-        return true;
-      case 'U':
-        set_ = "unnatural";
-        install(training_file());
-        return true;
-      case 'F':
-        start_finding(actions::kForward);
-        return true;
-      case 'S':
-        start_finding(actions::kSit);
-        return true;
-      case 'B':
-        start_finding(actions::kBackward);
-        return true;
-      case 'T':
-        start("training", "task", training_file(), core::load_brain_config(path(training_file())));
-        return true;
-      case 'E':
-        end(true);
-        return true;
-      case 'X':
-        end(false);
-        return true;
-      default:
-        return false;
-    }
+  bool key(int key) {  // only the capitals: the small letters are the dog's
+    return std::isupper(key) && experimenter_.key(key, tools::Experimenter::Clock::now());
   }
-
-  // A finding trial ends by itself when the dog does the wanted action.
   void watch(const study::Observation& now) {
-    if (running_ && finding_ != actions::kNone && now.body_action == finding_) end(true);
+    lcmt_sensor_frame frame{};
+    frame.utime = log_.last_frame_utime();
+    frame.action = static_cast<std::int8_t>(now.body_action);
+    experimenter_.on_frame(frame);
   }
+  std::string status() const { return experimenter_.status() + (said_.empty() ? "" : " | " + said_); }
 
-  std::string status(double now_s) const {
-    std::string text = "study: subject " + std::to_string(subject_) + ", set " + set_ + ", ";
-    if (!running_) return text + "no trial running (" + std::to_string(trials_) + " done)";
-    char elapsed[32];
-    std::snprintf(elapsed, sizeof elapsed, "%.1f s", now_s - started_s_);
-    return text + "trial " + phase_ + " " + action_ + ": " + elapsed;
+  void select(const lcmt_brain_select& request) override {
+    lcmt_brain_installed answer{};
+    answer.schema_version = lcmt_brain_installed::SCHEMA_VERSION;
+    answer.utime = log_.last_frame_utime();
+    answer.request = request.request;
+    answer.set = request.set;
+    answer.phase = request.phase;
+    answer.action = request.action;
+    const auto* variant = find(request);
+    answer.accepted = variant != nullptr;
+    if (variant) {
+      log_.install_brain(variant->brain);
+      answer.config = variant->config_file;
+      answer.us = variant->us;
+    } else {
+      answer.reason = "no such set or behaviour in config/study-sets.yaml";
+    }
+    experimenter_.on_installed(answer);
   }
+  void mark(std::int64_t, const std::string& note) override { log_.mark(note); }  // stamped with the same frame
+  void say(const std::string& line) override { said_ = line; }
 
  private:
-  std::string training_file() const { return set_ == "natural" ? "natural-training.yaml" : "unnatural.yaml"; }
-  std::string finding_file() const { return set_ == "natural" ? "natural.yaml" : "unnatural.yaml"; }
-  static std::string path(const std::string& file) { return std::string(KLOPFDOG_CONFIG_DIR) + "/" + file; }
-  void install(const std::string& file) { log_.install_brain(core::load_brain_config(path(file))); }
-
-  void start_finding(actions::Action action) {
-    auto brain = core::load_brain_config(path(finding_file()));
-    const auto neuron =
-        brain.neurons[static_cast<std::size_t>(brain.neuron_index(actions::action_name(action)))];
-    brain.neurons = {neuron};
-    start("finding_us", actions::action_name(action), finding_file(), brain);
-    finding_ = action;
-  }
-
-  void start(const std::string& phase, const std::string& action, const std::string& file,
-             const core::BrainConfig& brain) {
-    if (running_) end(false);
-    log_.install_brain(brain);
-    std::string us;
-    for (const char* action : {"forward", "sit", "backward"}) {  // the trial CSV's order
-      const int n = brain.neuron_index(action);
-      if (n >= 0) us += (us.empty() ? "" : "+") + brain.neurons[static_cast<std::size_t>(n)].us;
+  const core::StudyVariant* find(const lcmt_brain_select& request) const {
+    const bool finding = request.phase == lcmt_brain_select::PHASE_FINDING_US;
+    for (const auto& v : variants_) {
+      if (v.set == request.set && v.finding_us == finding && v.action == request.action) return &v;
     }
-    log_.mark(study::start_mark({subject_, phase, set_, action, us, file, KLOPFDOG_VERSION}));
-    phase_ = phase;
-    action_ = action;
-    finding_ = actions::kNone;
-    running_ = true;
-    started_s_ = log_.observation().time_s;
-  }
-
-  void end(bool success) {
-    if (!running_) return;
-    log_.mark(study::end_mark(success));
-    running_ = false;
-    finding_ = actions::kNone;
-    ++trials_;
+    return nullptr;
   }
 
   study::SessionLog& log_;
-  int subject_;
-  std::string set_ = "natural", phase_, action_;
-  actions::Action finding_ = actions::kNone;
-  bool running_ = false;
-  double started_s_ = 0.0;
-  int trials_ = 0;
+  std::vector<core::StudyVariant> variants_;
+  tools::Experimenter experimenter_;
+  std::string said_;
 };
 
 // What a teaching session is made of: the simulated dog with its brain, and the
@@ -228,7 +186,7 @@ class Session {
       traced_ = std::make_unique<study::TracedArena>(*top_, *trace_);
       top_ = traced_.get();
     }
-    if (o.study) experimenter_ = std::make_unique<Experimenter>(*log_, o.subject);
+    if (o.study) experimenter_ = std::make_unique<InProcessStudy>(*log_, o.subject);
   }
 
   // Runs at `speed` times real time until 'q' or `seconds` of simulated time.
@@ -260,7 +218,7 @@ class Session {
   }
 
   std::string study_line() const {
-    return experimenter_ ? experimenter_->status(top_->observation().time_s) : std::string();
+    return experimenter_ ? experimenter_->status() : std::string();
   }
 
   core::BrainConfig brain_;
@@ -270,7 +228,7 @@ class Session {
   std::unique_ptr<study::BrainTrace> trace_;
   std::unique_ptr<study::TracedArena> traced_;
   study::Arena* top_ = &sim_;
-  std::unique_ptr<Experimenter> experimenter_;
+  std::unique_ptr<InProcessStudy> experimenter_;
   Hands hands_;
   std::string last_key_ = "-";
 };

@@ -39,8 +39,7 @@ class StudyBrain {
     std::int8_t phase = 0;
     std::unique_ptr<BrainNode> node;
   };
-  void add(const std::string& set, std::int8_t phase, const std::string& action, const std::string& config,
-           const core::BrainConfig& brain, BrainSink& sink);
+  void add(const core::StudyVariant& variant, BrainSink& sink);
   Variant* find(const std::string& set, std::int8_t phase, const std::string& action) noexcept;
   const lcmt_brain_installed& answer(std::int64_t request, const char* refusal) noexcept;
 

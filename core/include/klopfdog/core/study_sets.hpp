@@ -34,6 +34,20 @@ struct StudySets {
   const StudySet* find(const std::string& name) const;  // nullptr when absent
 };
 
+// One brain a study can install: a set's training brain, or one behaviour of it alone
+// while the person searches for that behaviour's US.
+struct StudyVariant {
+  std::string set;
+  bool finding_us = false;
+  std::string action;       // finding US: the behaviour alone; "" for training
+  std::string config_file;  // as the sets file names it
+  std::string us;           // the trial CSV's `us`: the US in forward, sit, backward order, joined by '+'
+  BrainConfig brain;
+};
+
+// Every variant of every set: its training brain, then each behaviour alone.
+std::vector<StudyVariant> study_variants(const StudySets& sets);
+
 // A finding-US trial's brain: the set's finding configuration with the neuron of
 // `action` alone, as one behaviour is installed at a time (§6.1.1). Throws
 // std::invalid_argument when the set has no such action.

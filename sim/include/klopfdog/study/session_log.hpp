@@ -6,6 +6,7 @@
 // `klopfdog plot-brain --log LOG` draws it.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -45,6 +46,8 @@ class SessionLog final : public Arena {
   void install_brain(const core::BrainConfig& brain);
   // A study mark (key=value;...) on STUDY_TRIAL, e.g. a trial's start or end (docs/study.md).
   void mark(const std::string& note);
+  // The body's clock: utime of the last sensor frame logged, the time marks carry.
+  std::int64_t last_frame_utime() const;
 
  private:
   struct Parts;
