@@ -2,6 +2,7 @@
 
 #include <lcm/eventlog.h>
 
+#include <algorithm>
 #include <memory>
 #include <ostream>
 
@@ -111,16 +112,25 @@ ReplayResult replay_study_log(const std::string& log_path, const core::StudySets
   for (; next < installs.size() && installs[next].after_frame_number <= first_frame_after; ++next) {
     brain.select(installs[next].select);
   }
+  // Only the states of frames the log holds: a log cut while messages were in flight
+  // may end with a frame whose state it missed, or a state whose frame it missed.
+  std::vector<std::pair<std::int64_t, std::vector<std::uint8_t>>> states;
+  std::int64_t last_frame = -1;
   auto log = open_log(log_path);
   while (Event event{lcm_eventlog_read_next_event(log.get())}) {
     const std::string channel(event->channel, static_cast<std::size_t>(event->channellen));
     if (channel == channels.sensor_frame) {
       ++result.frames;
       if (!frames.accept(event->data, static_cast<std::size_t>(event->datalen))) ++result.frames_dropped;
-    } else if (channel == channels.brain_state && frame_number_of_state(*event) > first_frame_after) {
+      last_frame = std::max(last_frame, brain.active().last_frame_number());
+    } else if (channel == channels.brain_state) {
+      const auto frame = frame_number_of_state(*event);
       const auto* data = static_cast<const std::uint8_t*>(event->data);
-      result.recorded.emplace_back(data, data + event->datalen);
+      if (frame > first_frame_after) states.emplace_back(frame, std::vector<std::uint8_t>(data, data + event->datalen));
     }
+  }
+  for (auto& [frame, bytes] : states) {
+    if (frame <= last_frame) result.recorded.push_back(std::move(bytes));
   }
   return result;
 }

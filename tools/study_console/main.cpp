@@ -65,11 +65,12 @@ Options parse(cli::Arguments& args) {
 // stamped with the time it arrived, as lcm-logger would.
 class SessionRecorder {
  public:
-  SessionRecorder(bridge::Transport& transport, const std::string& path, const std::string& dog)
-      : transport_(transport), log_(lcm_eventlog_create(path.c_str(), "w")) {
+  SessionRecorder(bridge::Transport& transport, const std::string& path, const bridge::Channels& channels,
+                  const std::string& dog)
+      : transport_(transport), log_(lcm_eventlog_create(path.c_str(), "w")), sensor_frame_(channels.sensor_frame) {
     if (!log_) throw std::runtime_error("cannot write the LCM log " + path);
-    const std::string channels = dog.empty() ? "[^/]*" : dog + "/.*";
-    subscription_ = lcm_subscribe(transport_.lcm(), channels.c_str(), &SessionRecorder::on_message, this);
+    const std::string pattern = dog.empty() ? "[^/]*" : dog + "/.*";
+    subscription_ = lcm_subscribe(transport_.lcm(), pattern.c_str(), &SessionRecorder::on_message, this);
   }
   ~SessionRecorder() {
     if (subscription_) lcm_unsubscribe(transport_.lcm(), subscription_);
@@ -78,10 +79,14 @@ class SessionRecorder {
   SessionRecorder(const SessionRecorder&) = delete;
   SessionRecorder& operator=(const SessionRecorder&) = delete;
   long long events() const { return events_; }
+  // From now on no more sensor frames: what the brain answers to those recorded
+  // still is, so the log ends with every frame's answer (a replay needs them).
+  void stop_frames() { frames_stopped_ = true; }
 
  private:
   static void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* self) {
     auto& recorder = *static_cast<SessionRecorder*>(self);
+    if (recorder.frames_stopped_ && recorder.sensor_frame_ == channel) return;
     lcm_eventlog_event_t event{};
     event.eventnum = recorder.events_;
     event.timestamp = buffer->recv_utime;
@@ -94,8 +99,10 @@ class SessionRecorder {
 
   bridge::Transport& transport_;
   lcm_eventlog_t* log_;
+  std::string sensor_frame_;
   lcm_subscription_t* subscription_ = nullptr;
   long long events_ = 0;
+  bool frames_stopped_ = false;
 };
 
 // The console's requests and marks go on LCM; what it says goes to standard output.
@@ -126,7 +133,7 @@ int run(const Options& o) {
   bridge::Transport transport(bridge::resolve_lcm_url(o.lcm_url));
   bridge::Publisher publisher(transport);
   std::unique_ptr<SessionRecorder> recorder;
-  if (!o.log_path.empty()) recorder = std::make_unique<SessionRecorder>(transport, o.log_path, o.dog);
+  if (!o.log_path.empty()) recorder = std::make_unique<SessionRecorder>(transport, o.log_path, channels, o.dog);
   LcmOutput output(publisher, channels);
   tools::Experimenter experimenter(o.subject, KLOPFDOG_VERSION, output);
   bridge::Inbox<lcmt_sensor_frame> frames(&transport, channels.sensor_frame,
@@ -150,7 +157,9 @@ int run(const Options& o) {
     }
     experimenter.tick(Clock::now());
   }
-  for (int i = 0; i < 4; ++i) transport.handle(20);  // record the last marks as they come back
+  if (recorder) recorder->stop_frames();
+  const auto linger_until = Clock::now() + std::chrono::milliseconds(300);  // the last marks and answers come back
+  while (Clock::now() < linger_until) transport.handle(20);
   if (experimenter.trial_running()) output.say("the running trial has no end mark: the report leaves it out");
   output.say("klopfdog study-console: " + std::to_string(experimenter.trials_done()) + " trials" +
              (recorder ? ", " + std::to_string(recorder->events()) + " messages in " + o.log_path : std::string()) +
