@@ -42,6 +42,13 @@ set_tests_properties(cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "all three butt
 add_test(NAME cli.sim COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim.sh $<TARGET_FILE:klopfdog>)
 set_tests_properties(cli.protocol cli.sim PROPERTIES LABELS cli)
 
+# Our C++ is as clang-format writes it (.clang-format at the top; the on-robot folders
+# add C++98's rule of their own).
+find_program(KLOPFDOG_CLANG_FORMAT NAMES clang-format-14 clang-format)
+add_test(NAME format.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh "${KLOPFDOG_CLANG_FORMAT}"
+                                          ${CMAKE_SOURCE_DIR})
+set_tests_properties(format.clang_format PROPERTIES LABELS format)
+
 add_subdirectory(bench)
 add_subdirectory(vision)
 add_subdirectory(sim)

@@ -11,14 +11,16 @@
 namespace {
 
 const char* const kCommands[][2] = {
-    {"experiment", "virtual subjects train the simulated dog through the paper's two phases; CSV, plots, report"},
+    {"experiment",
+     "virtual subjects train the simulated dog through the paper's two phases; CSV, plots, report"},
     {"merge", "combine the trial CSVs of experiment shards into one report"},
     {"teach", "train the simulated dog yourself from the keyboard"},
     {"study-console", "the experimenter's console for people training a real or emulated dog"},
     {"study-report", "the study's report from the LCM logs of teach --study or study-console sessions"},
     {"plot-brain", "plot a session's stimuli, activities, weights and actions"},
     {"brain", "the remote brain: the learning core on the LCM channels"},
-    {"body", "a body on the LCM channels: the simulated dog (--backend sim) or a real ERS-7 (--backend ers7)"},
+    {"body",
+     "a body on the LCM channels: the simulated dog (--backend sim) or a real ERS-7 (--backend ers7)"},
     {"sim", "run the simulated dog headless through timed actions; save pictures"},
     {"ers7-emulator", "klopfdog's on-robot OPEN-R objects on the host stand-in, driving the simulated dog"},
     {"calibrate-ball", "fit the ball's colour range from a captured camera frame"},
@@ -36,7 +38,8 @@ std::string own_directory() {
 }
 
 int usage(std::FILE* out, int code) {
-  std::fprintf(out, "klopfdog %s: train a pet robot like a dog\n\nusage: klopfdog COMMAND [ARGS]\n\ncommands:\n",
+  std::fprintf(out,
+               "klopfdog %s: train a pet robot like a dog\n\nusage: klopfdog COMMAND [ARGS]\n\ncommands:\n",
                KLOPFDOG_VERSION);
   for (const auto& command : kCommands) std::fprintf(out, "  %-15s %s\n", command[0], command[1]);
   std::fprintf(out, "\n`klopfdog COMMAND --help` describes a command.\n");

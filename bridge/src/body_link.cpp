@@ -17,9 +17,10 @@ BodyLink::BodyLink(Transport& transport, const Channels& channels, Handlers hand
             brain_heard_ = true;
           },
           {}, "klopfdog body"),
-      trainer_(&transport, channels.trainer_command,
-               handlers.trainer ? std::move(handlers.trainer) : [](const lcmt_trainer_command&) {}, {},
-               "klopfdog body") {
+      trainer_(
+          &transport, channels.trainer_command,
+          handlers.trainer ? std::move(handlers.trainer) : [](const lcmt_trainer_command&) {}, {},
+          "klopfdog body") {
   prepare(frame_);
   prepare(event_);
   prepare(heartbeat_);
@@ -38,7 +39,8 @@ bool BodyLink::publish_event(const actions::ActionEvent& event, std::int64_t uti
   return publisher_.publish(channels_.action_event, event_);
 }
 
-bool BodyLink::publish_heartbeat(std::int64_t utime, std::int8_t state, std::int8_t watchdog, const char* text) noexcept {
+bool BodyLink::publish_heartbeat(std::int64_t utime, std::int8_t state, std::int8_t watchdog,
+                                 const char* text) noexcept {
   const auto received = counters();
   heartbeat_.utime = utime;
   heartbeat_.state = state;

@@ -11,13 +11,15 @@ namespace {
 
 int stimulus_index(const std::string& name) {
   const auto found = std::find(hal::kStimulusNames.begin(), hal::kStimulusNames.end(), name);
-  if (found == hal::kStimulusNames.end()) throw std::invalid_argument("the body has no stimulus '" + name + "'");
+  if (found == hal::kStimulusNames.end())
+    throw std::invalid_argument("the body has no stimulus '" + name + "'");
   return static_cast<int>(found - hal::kStimulusNames.begin());
 }
 
 actions::Action action_named(const std::string& name) {
   actions::Action action = actions::kNone;
-  if (!actions::parse_action(name.c_str(), &action)) throw std::invalid_argument("the body has no action '" + name + "'");
+  if (!actions::parse_action(name.c_str(), &action))
+    throw std::invalid_argument("the body has no action '" + name + "'");
   return action;
 }
 
@@ -47,7 +49,8 @@ BrainNode::BrainNode(const core::BrainConfig& config, BrainSink& sink)
   state_.num_inputs = static_cast<std::int16_t>(inputs);
   state_.num_neurons = static_cast<std::int16_t>(neurons);
   for (const auto& input : config_.inputs) assign_reserved(state_.input_names.emplace_back(), input);
-  for (const auto& neuron : config_.neurons) assign_reserved(state_.action_names.emplace_back(), neuron.action);
+  for (const auto& neuron : config_.neurons)
+    assign_reserved(state_.action_names.emplace_back(), neuron.action);
   state_.inputs.assign(inputs, 0.0);
   state_.activity.assign(neurons, 0.0);
   for (auto* matrix : {&state_.net_weight, &state_.excitatory, &state_.inhibitory}) {
@@ -136,7 +139,9 @@ void BrainNode::fill_state(const lcmt_sensor_frame& frame, int selected) noexcep
     }
   }
   state_.selected = static_cast<std::int16_t>(selected);
-  state_.selected_action = selected < 0 ? std::string_view("none") : std::string_view(state_.action_names[static_cast<std::size_t>(selected)]);
+  state_.selected_action = selected < 0
+                               ? std::string_view("none")
+                               : std::string_view(state_.action_names[static_cast<std::size_t>(selected)]);
 }
 
 void BrainNode::fill_command(const lcmt_sensor_frame& frame, int selected) noexcept {
@@ -148,7 +153,8 @@ void BrainNode::fill_command(const lcmt_sensor_frame& frame, int selected) noexc
   command_.action_name = actions::action_name(action);
 }
 
-const lcmt_heartbeat& BrainNode::heartbeat(const InboxCounters& counters, std::int8_t state, const char* text) noexcept {
+const lcmt_heartbeat& BrainNode::heartbeat(const InboxCounters& counters, std::int8_t state,
+                                           const char* text) noexcept {
   heartbeat_.utime = last_utime_;
   heartbeat_.state = state;
   heartbeat_.last_frame_number = last_frame_number_;

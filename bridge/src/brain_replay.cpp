@@ -67,8 +67,10 @@ std::vector<Install> installs_in(const std::string& path, const Channels& channe
   prepare(answer);
   while (Event event{lcm_eventlog_read_next_event(log.get())}) {
     const char* problem = nullptr;
-    if (std::string(event->channel, static_cast<std::size_t>(event->channellen)) != channels.brain_installed ||
-        decode_checked(event->data, static_cast<std::size_t>(event->datalen), answer, problem) != Verdict::kAccepted ||
+    if (std::string(event->channel, static_cast<std::size_t>(event->channellen)) !=
+            channels.brain_installed ||
+        decode_checked(event->data, static_cast<std::size_t>(event->datalen), answer, problem) !=
+            Verdict::kAccepted ||
         !answer.accepted) {
       continue;
     }
@@ -81,7 +83,8 @@ std::vector<Install> installs_in(const std::string& path, const Channels& channe
     select.action = answer.action;
     installs.push_back({answer.after_frame_number, select});
   }
-  if (installs.empty()) throw ReplayError("the log " + path + " holds no accepted BRAIN_INSTALLED: not a study session");
+  if (installs.empty())
+    throw ReplayError("the log " + path + " holds no accepted BRAIN_INSTALLED: not a study session");
   return installs;
 }
 
@@ -92,7 +95,8 @@ std::int64_t frame_number_of_state(const lcm_eventlog_event_t& event) {
 
 }  // namespace
 
-ReplayResult replay_study_log(const std::string& log_path, const core::StudySets& sets, const Channels& channels) {
+ReplayResult replay_study_log(const std::string& log_path, const core::StudySets& sets,
+                              const Channels& channels) {
   const auto installs = installs_in(log_path, channels);
   const std::int64_t first_frame_after = installs.front().after_frame_number;
   ReplayResult result;
@@ -126,7 +130,8 @@ ReplayResult replay_study_log(const std::string& log_path, const core::StudySets
     } else if (channel == channels.brain_state) {
       const auto frame = frame_number_of_state(*event);
       const auto* data = static_cast<const std::uint8_t*>(event->data);
-      if (frame > first_frame_after) states.emplace_back(frame, std::vector<std::uint8_t>(data, data + event->datalen));
+      if (frame > first_frame_after)
+        states.emplace_back(frame, std::vector<std::uint8_t>(data, data + event->datalen));
     }
   }
   for (auto& [frame, bytes] : states) {
@@ -135,8 +140,8 @@ ReplayResult replay_study_log(const std::string& log_path, const core::StudySets
   return result;
 }
 
-ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& config, const Channels& channels,
-                        const std::string& weights_path, std::ostream* trace) {
+ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& config,
+                        const Channels& channels, const std::string& weights_path, std::ostream* trace) {
   auto log = open_log(log_path);
   ReplayResult result;
   RecordingSink sink(result, trace, config);
@@ -144,8 +149,9 @@ ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& co
   if (!weights_path.empty()) core::load_weights(brain.network(), config, weights_path);
   sink.attach(brain.network());
   if (trace) core::write_trace_header(*trace, brain.network(), config);
-  Inbox<lcmt_sensor_frame> frames(nullptr, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { brain.on_frame(f); },
-                                  {}, "klopfdog replay");
+  Inbox<lcmt_sensor_frame> frames(
+      nullptr, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { brain.on_frame(f); }, {},
+      "klopfdog replay");
   while (Event event{lcm_eventlog_read_next_event(log.get())}) {
     const std::string channel(event->channel, static_cast<std::size_t>(event->channellen));
     if (channel == channels.sensor_frame) {

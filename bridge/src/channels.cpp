@@ -7,7 +7,8 @@ namespace klopfdog::bridge {
 bool valid_dog_name(std::string_view dog) {
   if (dog.size() > 32) return false;
   for (const char c : dog) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
     if (!ok) return false;
   }
   return true;

@@ -9,7 +9,8 @@ namespace {
 void to_sample(const hal::SensorSample& in, lcmt_sensor_sample& out) noexcept {
   std::copy(in.joint_angles_rad.begin(), in.joint_angles_rad.end(), out.joint_angles);
   std::copy(in.accelerometer_mps2.begin(), in.accelerometer_mps2.end(), out.accelerometer);
-  for (int leg = 0; leg < ers7::kLegCount; ++leg) out.paw_contact[leg] = in.paw_contact[static_cast<std::size_t>(leg)] ? 1 : 0;
+  for (int leg = 0; leg < ers7::kLegCount; ++leg)
+    out.paw_contact[leg] = in.paw_contact[static_cast<std::size_t>(leg)] ? 1 : 0;
   out.head_touch = in.head_touch;
   out.back_front_touch = in.back_front_touch;
   out.back_middle_touch = in.back_middle_touch;
@@ -23,7 +24,8 @@ void to_sample(const hal::SensorSample& in, lcmt_sensor_sample& out) noexcept {
 void from_sample(const lcmt_sensor_sample& in, hal::SensorSample& out) noexcept {
   std::copy(in.joint_angles, in.joint_angles + ers7::kJointCount, out.joint_angles_rad.begin());
   std::copy(in.accelerometer, in.accelerometer + 3, out.accelerometer_mps2.begin());
-  for (int leg = 0; leg < ers7::kLegCount; ++leg) out.paw_contact[static_cast<std::size_t>(leg)] = in.paw_contact[leg] != 0;
+  for (int leg = 0; leg < ers7::kLegCount; ++leg)
+    out.paw_contact[static_cast<std::size_t>(leg)] = in.paw_contact[leg] != 0;
   out.head_touch = in.head_touch;
   out.back_front_touch = in.back_front_touch;
   out.back_middle_touch = in.back_middle_touch;
@@ -36,12 +38,14 @@ void from_sample(const lcmt_sensor_sample& in, hal::SensorSample& out) noexcept 
 
 }  // namespace
 
-void to_message(const hal::SensorFrame& frame, const hal::Stimuli& stimuli, lcmt_sensor_frame& message) noexcept {
+void to_message(const hal::SensorFrame& frame, const hal::Stimuli& stimuli,
+                lcmt_sensor_frame& message) noexcept {
   message.utime = frame.utime;
   message.schema_version = lcmt_sensor_frame::SCHEMA_VERSION;
   message.frame_number = frame.frame_number;
   message.sample_count = static_cast<std::int8_t>(std::clamp(frame.sample_count, 1, hal::kSamplesPerFrame));
-  for (int i = 0; i < hal::kSamplesPerFrame; ++i) to_sample(frame.samples[static_cast<std::size_t>(i)], message.samples[i]);
+  for (int i = 0; i < hal::kSamplesPerFrame; ++i)
+    to_sample(frame.samples[static_cast<std::size_t>(i)], message.samples[i]);
   message.ball_seen = frame.ball.seen ? 1 : 0;
   message.ball_x = frame.ball.x;
   message.ball_y = frame.ball.y;
@@ -56,7 +60,8 @@ void from_message(const lcmt_sensor_frame& message, hal::SensorFrame& frame, hal
   frame.utime = message.utime;
   frame.frame_number = message.frame_number;
   frame.sample_count = message.sample_count;
-  for (int i = 0; i < hal::kSamplesPerFrame; ++i) from_sample(message.samples[i], frame.samples[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < hal::kSamplesPerFrame; ++i)
+    from_sample(message.samples[i], frame.samples[static_cast<std::size_t>(i)]);
   frame.ball = {message.ball_seen != 0, message.ball_x, message.ball_y, message.ball_area};
   frame.posture = static_cast<hal::Posture>(message.posture);
   frame.action = static_cast<actions::Action>(message.action);

@@ -9,8 +9,8 @@ void RateLimitedLog::report(const char* channel, const char* problem) noexcept {
     return;
   }
   if (out_) {
-    std::fprintf(out_, "%s: dropped a message on %s: %s (%lld more dropped since the last report)\n", who_, channel,
-                 problem, suppressed_);
+    std::fprintf(out_, "%s: dropped a message on %s: %s (%lld more dropped since the last report)\n", who_,
+                 channel, problem, suppressed_);
   }
   suppressed_ = 0;
   last_ = now;

@@ -19,14 +19,16 @@ void StudyBrain::add(const core::StudyVariant& from, BrainSink& sink) {
   variant.config = from.config_file;
   variant.us = from.us;
   variant.phase = from.finding_us ? lcmt_brain_select::PHASE_FINDING_US : lcmt_brain_select::PHASE_TRAINING;
-  if (variant.config.size() > kTextCapacity || variant.us.size() > kTextCapacity || variant.set.size() > kNameCapacity) {
+  if (variant.config.size() > kTextCapacity || variant.us.size() > kTextCapacity ||
+      variant.set.size() > kNameCapacity) {
     throw std::invalid_argument("study set '" + variant.set + "': a name is too long for BRAIN_INSTALLED");
   }
   variant.node = std::make_unique<BrainNode>(from.brain, sink);
   variants_.push_back(std::move(variant));
 }
 
-StudyBrain::Variant* StudyBrain::find(const std::string& set, std::int8_t phase, const std::string& action) noexcept {
+StudyBrain::Variant* StudyBrain::find(const std::string& set, std::int8_t phase,
+                                      const std::string& action) noexcept {
   for (auto& variant : variants_) {
     if (variant.set == set && variant.phase == phase && variant.action == action) return &variant;
   }
@@ -37,7 +39,8 @@ const lcmt_brain_installed& StudyBrain::select(const lcmt_brain_select& request)
   Variant* wanted = find(request.set, request.phase, request.action);
   if (!wanted) {
     const bool known_set = find(request.set, lcmt_brain_select::PHASE_TRAINING, "") != nullptr;
-    return answer(request.request, known_set ? "the set has no such behaviour" : "no such set in the study-sets file");
+    return answer(request.request,
+                  known_set ? "the set has no such behaviour" : "no such set in the study-sets file");
   }
   wanted->node->take_over(*active_->node);
   active_ = wanted;

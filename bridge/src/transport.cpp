@@ -36,7 +36,8 @@ std::string multicast_route_problem(const std::string& url) {
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(7667);
-  if (inet_pton(AF_INET, group.c_str(), &address.sin_addr) != 1) return "bad multicast address '" + group + "' in " + url;
+  if (inet_pton(AF_INET, group.c_str(), &address.sin_addr) != 1)
+    return "bad multicast address '" + group + "' in " + url;
   // connect() on a UDP socket sends nothing: it only asks the kernel for a route.
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd < 0) return std::string("cannot create a UDP socket: ") + std::strerror(errno);

@@ -27,15 +27,18 @@ bool names_action(std::int8_t action, const std::string& name) noexcept {
 }
 
 bool is_touch_sensor(const std::string& name) noexcept {
-  return name == "head" || name == "back_front" || name == "back_middle" || name == "back_rear" || name == "chin";
+  return name == "head" || name == "back_front" || name == "back_middle" || name == "back_rear" ||
+         name == "chin";
 }
 
 const char* validate_sample(const lcmt_sensor_sample& sample) noexcept {
-  if (!finite_all(sample.joint_angles, 18) || !finite_all(sample.accelerometer, 3)) return "non-finite joint angle or acceleration";
+  if (!finite_all(sample.joint_angles, 18) || !finite_all(sample.accelerometer, 3))
+    return "non-finite joint angle or acceleration";
   for (const auto contact : sample.paw_contact) {
     if (!is_boolean(contact)) return "paw contact is not a boolean";
   }
-  for (const int touch : {sample.head_touch, sample.back_front_touch, sample.back_middle_touch, sample.back_rear_touch}) {
+  for (const int touch :
+       {sample.head_touch, sample.back_front_touch, sample.back_middle_touch, sample.back_rear_touch}) {
     if (touch < 0 || touch > 4095) return "touch raw value out of range 0..4095";
   }
   if (!is_boolean(sample.chin)) return "chin is not a boolean";
@@ -54,13 +57,16 @@ const char* validate(const lcmt_sensor_frame& m) noexcept {
   for (int i = 0; i < m.sample_count; ++i) {
     if (const char* problem = validate_sample(m.samples[i])) return problem;
   }
-  if (!is_boolean(m.ball_seen) || !is_boolean(m.action_finished)) return "ball_seen or action_finished is not a boolean";
-  if (!in_unit_range(m.ball_x) || !in_unit_range(m.ball_y) || !in_unit_range(m.ball_area)) return "ball position or area not in 0..1";
+  if (!is_boolean(m.ball_seen) || !is_boolean(m.action_finished))
+    return "ball_seen or action_finished is not a boolean";
+  if (!in_unit_range(m.ball_x) || !in_unit_range(m.ball_y) || !in_unit_range(m.ball_area))
+    return "ball position or area not in 0..1";
   if (m.posture < 0 || m.posture > lcmt_sensor_frame::POSTURE_MOVING) return "unknown posture";
   if (!valid_action(m.action)) return "unknown action";
   for (int i = 0; i < hal::kStimulusCount; ++i) {
     if (!in_unit_range(m.stimuli[i])) return "stimulus not in 0..1 (or NaN)";
-    if (m.stimulus_names[i] != hal::kStimulusNames[static_cast<std::size_t>(i)]) return "stimulus names not in the documented order";
+    if (m.stimulus_names[i] != hal::kStimulusNames[static_cast<std::size_t>(i)])
+      return "stimulus names not in the documented order";
   }
   return nullptr;
 }
@@ -74,7 +80,8 @@ const char* validate(const lcmt_action_command& m) noexcept {
 
 const char* validate(const lcmt_action_event& m) noexcept {
   if (m.schema_version != lcmt_action_event::SCHEMA_VERSION) return "unknown schema_version";
-  if (m.kind < lcmt_action_event::KIND_STARTED || m.kind > lcmt_action_event::KIND_REFUSED) return "unknown event kind";
+  if (m.kind < lcmt_action_event::KIND_STARTED || m.kind > lcmt_action_event::KIND_REFUSED)
+    return "unknown event kind";
   if (!names_action(m.action, m.action_name)) return "unknown action, or action_name does not match action";
   if (m.reason < 0 || m.reason >= actions::kBlockCount ||
       m.reason_name != actions::block_name(static_cast<actions::Block>(m.reason))) {
@@ -87,15 +94,18 @@ const char* validate(const lcmt_stimulus_event& m) noexcept {
   if (m.schema_version != lcmt_stimulus_event::SCHEMA_VERSION) return "unknown schema_version";
   if (m.step < 0) return "negative step";
   if (m.input.empty() || m.input.size() > kNameCapacity) return "input name empty or too long";
-  if (m.kind < lcmt_stimulus_event::KIND_ONSET || m.kind > lcmt_stimulus_event::KIND_CHANGE) return "unknown kind";
+  if (m.kind < lcmt_stimulus_event::KIND_ONSET || m.kind > lcmt_stimulus_event::KIND_CHANGE)
+    return "unknown kind";
   if (!in_unit_range(m.value) || !in_unit_range(m.previous_value)) return "value not in 0..1";
   return nullptr;
 }
 
 const char* validate(const lcmt_trainer_command& m) noexcept {
   if (m.schema_version != lcmt_trainer_command::SCHEMA_VERSION) return "unknown schema_version";
-  if (m.kind < lcmt_trainer_command::KIND_PRESS || m.kind > lcmt_trainer_command::KIND_HIDE_BALL) return "unknown kind";
-  const bool touch = m.kind == lcmt_trainer_command::KIND_PRESS || m.kind == lcmt_trainer_command::KIND_RELEASE;
+  if (m.kind < lcmt_trainer_command::KIND_PRESS || m.kind > lcmt_trainer_command::KIND_HIDE_BALL)
+    return "unknown kind";
+  const bool touch =
+      m.kind == lcmt_trainer_command::KIND_PRESS || m.kind == lcmt_trainer_command::KIND_RELEASE;
   if (touch && !is_touch_sensor(m.sensor)) return "press/release names no touch sensor";
   if (!touch && !m.sensor.empty()) return "sensor given for a command that is not press/release";
   if (!finite_all(m.ball_position, 3)) return "non-finite ball position";
@@ -106,9 +116,12 @@ const char* validate(const lcmt_trainer_command& m) noexcept {
 const char* validate(const lcmt_heartbeat& m) noexcept {
   if (m.schema_version != lcmt_heartbeat::SCHEMA_VERSION) return "unknown schema_version";
   if (m.process.empty() || m.process.size() > kNameCapacity) return "process name empty or too long";
-  if (m.state < lcmt_heartbeat::STATE_STARTING || m.state > lcmt_heartbeat::STATE_SHUTTING_DOWN) return "unknown state";
-  if (m.watchdog < lcmt_heartbeat::WATCHDOG_NONE || m.watchdog > lcmt_heartbeat::WATCHDOG_TRIPPED) return "unknown watchdog state";
-  if (m.last_frame_number < -1 || m.messages_received < 0 || m.dropped_malformed < 0 || m.dropped_invalid < 0) {
+  if (m.state < lcmt_heartbeat::STATE_STARTING || m.state > lcmt_heartbeat::STATE_SHUTTING_DOWN)
+    return "unknown state";
+  if (m.watchdog < lcmt_heartbeat::WATCHDOG_NONE || m.watchdog > lcmt_heartbeat::WATCHDOG_TRIPPED)
+    return "unknown watchdog state";
+  if (m.last_frame_number < -1 || m.messages_received < 0 || m.dropped_malformed < 0 ||
+      m.dropped_invalid < 0) {
     return "negative counter";
   }
   if (m.text.size() > kTextCapacity) return "text too long";
@@ -132,8 +145,9 @@ const char* validate(const lcmt_brain_state& m) noexcept {
     }
   }
   if (m.selected < -1 || m.selected >= m.num_neurons) return "selected out of range";
-  const bool names_selected = m.selected < 0 ? m.selected_action == "none"
-                                             : m.selected_action == m.action_names[static_cast<std::size_t>(m.selected)];
+  const bool names_selected = m.selected < 0
+                                  ? m.selected_action == "none"
+                                  : m.selected_action == m.action_names[static_cast<std::size_t>(m.selected)];
   if (!names_selected) return "selected_action does not match selected";
   return nullptr;
 }
@@ -143,7 +157,8 @@ namespace {
 bool is_plain_name(const std::string& name) noexcept {
   if (name.size() > kNameCapacity) return false;
   for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
     if (!ok) return false;
   }
   return true;
@@ -151,10 +166,12 @@ bool is_plain_name(const std::string& name) noexcept {
 
 // The one behaviour a finding-US trial installs, or "" for training.
 const char* check_phase_action(std::int8_t phase, const std::string& action) noexcept {
-  if (phase == lcmt_brain_select::PHASE_TRAINING) return action.empty() ? nullptr : "an action given for training";
+  if (phase == lcmt_brain_select::PHASE_TRAINING)
+    return action.empty() ? nullptr : "an action given for training";
   if (phase != lcmt_brain_select::PHASE_FINDING_US) return "unknown phase";
   actions::Action parsed = actions::kNone;
-  if (!actions::parse_action(action.c_str(), &parsed) || parsed == actions::kNone) return "finding US needs an action";
+  if (!actions::parse_action(action.c_str(), &parsed) || parsed == actions::kNone)
+    return "finding US needs an action";
   return nullptr;
 }
 
@@ -171,7 +188,8 @@ const char* validate(const lcmt_brain_select& m) noexcept {
 const char* validate(const lcmt_brain_installed& m) noexcept {
   if (m.schema_version != lcmt_brain_installed::SCHEMA_VERSION) return "unknown schema_version";
   if (m.utime < 0 || m.request < -1 || m.after_frame_number < -1) return "negative utime, request or frame";
-  if (m.set.empty() || !is_plain_name(m.set) || !is_plain_name(m.action)) return "set or action name not plain";
+  if (m.set.empty() || !is_plain_name(m.set) || !is_plain_name(m.action))
+    return "set or action name not plain";
   if (m.accepted && !m.reason.empty()) return "a reason given for an accepted install";
   if (m.reason.size() > kTextCapacity || m.config.size() > kTextCapacity || m.us.size() > kTextCapacity) {
     return "reason, config or us too long";

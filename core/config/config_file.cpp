@@ -8,8 +8,8 @@
 namespace klopfdog::core {
 
 ConfigError::ConfigError(std::string file, int line, std::string key, const std::string& problem)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + (key.empty() ? "" : "key '" + key + "': ") +
-                         problem),
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " +
+                         (key.empty() ? "" : "key '" + key + "': ") + problem),
       file_(std::move(file)),
       line_(line),
       key_(std::move(key)) {}
@@ -45,10 +45,14 @@ std::vector<NeuronSpec> parse_neurons(const Reader& reader, const YAML::Node& li
     NeuronSpec spec;
     for (const auto& field : item) {
       const auto key = field.first.as<std::string>();
-      if (key == "action") spec.action = reader.name(field.second, "neurons.action");
-      else if (key == "us") spec.us = reader.name(field.second, "neurons.us");
-      else if (key == "us_weight") spec.us_weight = reader.scalar<double>(field.second, "neurons.us_weight", "a number");
-      else reader.fail(field.first, "neurons." + key, "unknown key (known: action, us, us_weight)");
+      if (key == "action")
+        spec.action = reader.name(field.second, "neurons.action");
+      else if (key == "us")
+        spec.us = reader.name(field.second, "neurons.us");
+      else if (key == "us_weight")
+        spec.us_weight = reader.scalar<double>(field.second, "neurons.us_weight", "a number");
+      else
+        reader.fail(field.first, "neurons." + key, "unknown key (known: action, us, us_weight)");
     }
     if (spec.action.empty()) reader.fail(item, "neurons.action", "missing");
     if (spec.us.empty()) reader.fail(item, "neurons.us", "missing");
@@ -103,14 +107,22 @@ BrainConfig parse_brain_config(const std::string& yaml_text, const std::string& 
   for (const auto& entry : root) {
     const auto key = entry.first.as<std::string>();
     const auto& value = entry.second;
-    if (key == "model") config.model = parse_model(reader, value);
-    else if (key == "tau") config.tau = reader.scalar<int>(value, key, "a whole number");
-    else if (key == "threshold") config.threshold = reader.scalar<double>(value, key, "a number");
-    else if (key == "initial_cs_weight") config.initial_cs_weight = reader.scalar<double>(value, key, "a number");
-    else if (key == "neuron_threshold") config.neuron_threshold = reader.scalar<double>(value, key, "a number");
-    else if (key == "min_weight") config.min_weight = reader.scalar<double>(value, key, "a number");
-    else if (key == "max_weight") config.max_weight = reader.scalar<double>(value, key, "a number");
-    else if (key == "period_ms") config.period_ms = reader.scalar<int>(value, key, "a whole number of milliseconds");
+    if (key == "model")
+      config.model = parse_model(reader, value);
+    else if (key == "tau")
+      config.tau = reader.scalar<int>(value, key, "a whole number");
+    else if (key == "threshold")
+      config.threshold = reader.scalar<double>(value, key, "a number");
+    else if (key == "initial_cs_weight")
+      config.initial_cs_weight = reader.scalar<double>(value, key, "a number");
+    else if (key == "neuron_threshold")
+      config.neuron_threshold = reader.scalar<double>(value, key, "a number");
+    else if (key == "min_weight")
+      config.min_weight = reader.scalar<double>(value, key, "a number");
+    else if (key == "max_weight")
+      config.max_weight = reader.scalar<double>(value, key, "a number");
+    else if (key == "period_ms")
+      config.period_ms = reader.scalar<int>(value, key, "a whole number of milliseconds");
     else if (key == "c") {
       if (!value.IsSequence()) reader.fail(value, key, "must be a list of numbers");
       for (const auto& item : value) config.c.push_back(reader.scalar<double>(item, key, "a number"));
@@ -136,7 +148,9 @@ BrainConfig parse_brain_config(const std::string& yaml_text, const std::string& 
   return config;
 }
 
-BrainConfig load_brain_config(const std::string& path) { return parse_brain_config(read_config_text(path), path); }
+BrainConfig load_brain_config(const std::string& path) {
+  return parse_brain_config(read_config_text(path), path);
+}
 
 void check_names_for_body(const BrainConfig& config, const std::string& file,
                           const std::vector<std::string>& body_actions,
@@ -147,7 +161,8 @@ void check_names_for_body(const BrainConfig& config, const std::string& file,
   for (std::size_t i = 0; i < config.inputs.size(); ++i) {
     if (!known(body_stimuli, config.inputs[i])) {
       const int line = i < config.input_lines.size() ? config.input_lines[i] : 0;
-      throw ConfigError(file, line, "inputs", "'" + config.inputs[i] + "' is not a stimulus this body senses");
+      throw ConfigError(file, line, "inputs",
+                        "'" + config.inputs[i] + "' is not a stimulus this body senses");
     }
   }
   for (const auto& neuron : config.neurons) {

@@ -15,23 +15,30 @@ BrainConfig load_named(const YamlReader& reader, const YAML::Node& node, const s
                        const fs::path& base, std::string& file) {
   file = reader.scalar<std::string>(node, key, "a file name");
   const auto path = (base / file).lexically_normal();
-  if (!fs::is_regular_file(path)) reader.fail(node, key, "names '" + path.string() + "', which is not a readable file");
+  if (!fs::is_regular_file(path))
+    reader.fail(node, key, "names '" + path.string() + "', which is not a readable file");
   return load_brain_config(path.string());
 }
 
-StudySet parse_set(const YamlReader& reader, const std::string& name, const YAML::Node& node, const fs::path& base) {
+StudySet parse_set(const YamlReader& reader, const std::string& name, const YAML::Node& node,
+                   const fs::path& base) {
   const auto key = "sets." + name;
   reader.require_map(node, key);
   StudySet set;
   set.name = name;
   for (const auto& field : node) {
     const auto field_key = field.first.as<std::string>();
-    if (field_key == "training") set.training = load_named(reader, field.second, key + ".training", base, set.training_file);
-    else if (field_key == "finding_us") set.finding = load_named(reader, field.second, key + ".finding_us", base, set.finding_file);
-    else reader.fail(field.first, key + "." + field_key, "unknown key (known: training, finding_us)");
+    if (field_key == "training")
+      set.training = load_named(reader, field.second, key + ".training", base, set.training_file);
+    else if (field_key == "finding_us")
+      set.finding = load_named(reader, field.second, key + ".finding_us", base, set.finding_file);
+    else
+      reader.fail(field.first, key + "." + field_key, "unknown key (known: training, finding_us)");
   }
-  if (set.training_file.empty()) reader.fail(node, key + ".training", "missing: the configuration trained with");
-  if (set.finding_file.empty()) reader.fail(node, key + ".finding_us", "missing: the configuration searched with");
+  if (set.training_file.empty())
+    reader.fail(node, key + ".training", "missing: the configuration trained with");
+  if (set.finding_file.empty())
+    reader.fail(node, key + ".finding_us", "missing: the configuration searched with");
   return set;
 }
 
@@ -59,7 +66,8 @@ StudySets load_study_sets(const std::string& path) {
       reader.require_map(entry.second, key);
       for (const auto& set : entry.second) {
         const auto name = set.first.as<std::string>();
-        if (!plain_name(name)) reader.fail(set.first, "sets", "'" + name + "' is not a set name (1 to 24 of A-Z a-z 0-9 _ -)");
+        if (!plain_name(name))
+          reader.fail(set.first, "sets", "'" + name + "' is not a set name (1 to 24 of A-Z a-z 0-9 _ -)");
         study.sets.push_back(parse_set(reader, name, set.second, base));
       }
     } else if (key == "start") {

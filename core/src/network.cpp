@@ -30,7 +30,8 @@ Network::Network(const BrainConfig& config)
   c_ = Eigen::Map<const Eigen::VectorXd>(config.c.data(), tau_);
   us_of_.resize(neurons_);
   excitatory_ = Eigen::MatrixXd::Constant(neurons_, inputs_, config.initial_cs_weight);
-  inhibitory_ = Eigen::MatrixXd::Constant(neurons_, inputs_, has_inhibitory() ? -config.initial_cs_weight : 0.0);
+  inhibitory_ =
+      Eigen::MatrixXd::Constant(neurons_, inputs_, has_inhibitory() ? -config.initial_cs_weight : 0.0);
   for (int j = 0; j < neurons_; ++j) {
     const NeuronSpec& spec = config.neurons[static_cast<std::size_t>(j)];
     us_of_(j) = config.input_index(spec.us);
@@ -117,7 +118,8 @@ void Network::select_action() noexcept {
 
 double Network::clamp_synapse(double value, bool excitatory_side) const noexcept {
   if (model_ == Model::paper) return std::clamp(value, -max_weight_, max_weight_);
-  return excitatory_side ? std::clamp(value, min_weight_, max_weight_) : std::clamp(value, -max_weight_, -min_weight_);
+  return excitatory_side ? std::clamp(value, min_weight_, max_weight_)
+                         : std::clamp(value, -max_weight_, -min_weight_);
 }
 
 // w(t+1) = w(t) + dm(t) * sum_k c_k |w(t-k)| ds(t-k). Two facts keep a step
@@ -146,9 +148,11 @@ void Network::learn() noexcept {
       const double excitatory_now = excitatory_(j, i);
       const double inhibitory_now = inhibitory_(j, i);
       if (eligible && activity_change != 0.0) {
-        excitatory_(j, i) = clamp_synapse(excitatory_now + activity_change * eligibility(excitatory_history_, j, i), true);
+        excitatory_(j, i) =
+            clamp_synapse(excitatory_now + activity_change * eligibility(excitatory_history_, j, i), true);
         if (has_inhibitory()) {
-          inhibitory_(j, i) = clamp_synapse(inhibitory_now + activity_change * eligibility(inhibitory_history_, j, i), false);
+          inhibitory_(j, i) =
+              clamp_synapse(inhibitory_now + activity_change * eligibility(inhibitory_history_, j, i), false);
         }
         net_(j, i) = excitatory_(j, i) + inhibitory_(j, i);
       }
@@ -181,7 +185,6 @@ void Network::remember_present() noexcept {
 
 void Network::advance_head() noexcept { head_ = head_ + 1 == tau_ ? 0 : head_ + 1; }
 
-
 void Network::set_synapses(const Eigen::MatrixXd& excitatory, const Eigen::MatrixXd& inhibitory) {
   if (excitatory.rows() != neurons_ || excitatory.cols() != inputs_ || inhibitory.rows() != neurons_ ||
       inhibitory.cols() != inputs_) {
@@ -210,9 +213,9 @@ void Network::set_synapses(const Eigen::MatrixXd& excitatory, const Eigen::Matri
 
 std::size_t Network::state_bytes() const noexcept {
   const auto doubles = c_.size() + excitatory_.size() + inhibitory_.size() + net_.size() + stimulus_.size() +
-                       stimulus_change_.size() + activity_.size() +
-                       previous_activity_.size() + change_history_.size() + excitatory_history_.size() +
-                       inhibitory_history_.size() + last_change_step_.size();
+                       stimulus_change_.size() + activity_.size() + previous_activity_.size() +
+                       change_history_.size() + excitatory_history_.size() + inhibitory_history_.size() +
+                       last_change_step_.size();
   return sizeof(Network) + static_cast<std::size_t>(doubles) * sizeof(double) +
          static_cast<std::size_t>(us_of_.size()) * sizeof(int);
 }

@@ -19,7 +19,8 @@ bool PeriodSampler::feed(std::int64_t utime_us, std::span<const double> stimuli)
     const double value = stimuli[i];
     if (value > held_(static_cast<Eigen::Index>(i))) held_(static_cast<Eigen::Index>(i)) = value;
   }
-  const std::int64_t period = utime_us >= 0 ? utime_us / period_us_ : -((-utime_us + period_us_ - 1) / period_us_);
+  const std::int64_t period =
+      utime_us >= 0 ? utime_us / period_us_ : -((-utime_us + period_us_ - 1) / period_us_);
   const bool step = !started_ || restarted_ || period > last_period_;
   started_ = true;
   last_utime_ = utime_us;

@@ -68,7 +68,8 @@ Protocol read_protocol(std::istream& in, const BrainConfig& config, const std::s
     char* end = nullptr;
     errno = 0;
     const long long step = std::strtoll(step_text.c_str(), &end, 10);
-    if (step_text.empty() || *end != '\0' || errno != 0) fail(number_of_line, "step '" + step_text + "' is not a whole number");
+    if (step_text.empty() || *end != '\0' || errno != 0)
+      fail(number_of_line, "step '" + step_text + "' is not a whole number");
     protocol.steps.push_back(step);
     const std::size_t base = protocol.values.size();
     protocol.values.resize(base + static_cast<std::size_t>(protocol.inputs), 0.0);
@@ -107,7 +108,8 @@ void write_trace_row(std::ostream& out, long long step, const Network& network, 
     }
   }
   out << ",";
-  if (network.selected() != kNoAction) out << config.neurons[static_cast<std::size_t>(network.selected())].action;
+  if (network.selected() != kNoAction)
+    out << config.neurons[static_cast<std::size_t>(network.selected())].action;
   out << "\n";
 }
 

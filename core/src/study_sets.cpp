@@ -32,7 +32,8 @@ std::vector<StudyVariant> study_variants(const StudySets& sets) {
   static const std::vector<std::string> trial_order{"forward", "sit", "backward"};
   std::vector<StudyVariant> variants;
   for (const auto& set : sets.sets) {
-    variants.push_back({set.name, false, "", set.training_file, joined_us(set.training, trial_order), set.training});
+    variants.push_back(
+        {set.name, false, "", set.training_file, joined_us(set.training, trial_order), set.training});
     for (const auto& neuron : set.finding.neurons) {
       auto alone = finding_us_brain(set.finding, neuron.action);
       auto us = joined_us(alone, trial_order);

@@ -103,7 +103,8 @@ void save_weights(const Network& network, const BrainConfig& config, const std::
   }
 }
 
-void parse_weights(Network& network, const BrainConfig& config, const std::string& text, const std::string& name) {
+void parse_weights(Network& network, const BrainConfig& config, const std::string& text,
+                   const std::string& name) {
   const auto fail = [&](int line, const std::string& problem) -> void {
     throw WeightsError(name + (line > 0 ? ":" + std::to_string(line) : "") + ": " + problem);
   };
@@ -112,7 +113,8 @@ void parse_weights(Network& network, const BrainConfig& config, const std::strin
   const std::string body = text.substr(0, end_at);
   char expected[32];
   std::snprintf(expected, sizeof expected, "%016" PRIx64, fnv1a64(body));
-  if (text.substr(end_at + 4, text.size() - end_at - 5) != expected) fail(0, "corrupt: checksum does not match");
+  if (text.substr(end_at + 4, text.size() - end_at - 5) != expected)
+    fail(0, "corrupt: checksum does not match");
 
   Eigen::MatrixXd excitatory = Eigen::MatrixXd::Zero(network.neurons(), network.inputs());
   Eigen::MatrixXd inhibitory = Eigen::MatrixXd::Zero(network.neurons(), network.inputs());
@@ -141,10 +143,12 @@ void parse_weights(Network& network, const BrainConfig& config, const std::strin
       std::istringstream fields(rest);
       std::string action, input, e_text, h_text, extra;
       fields >> action >> input >> e_text >> h_text;
-      if (h_text.empty() || (fields >> extra)) fail(number, "a synapse line holds action, input and two weights");
+      if (h_text.empty() || (fields >> extra))
+        fail(number, "a synapse line holds action, input and two weights");
       const int j = config.neuron_index(action);
       const int i = config.input_index(input);
-      if (j < 0 || i < 0 || !network.is_learned(j, i)) fail(number, "no learned synapse " + action + " " + input);
+      if (j < 0 || i < 0 || !network.is_learned(j, i))
+        fail(number, "no learned synapse " + action + " " + input);
       char* end_e = nullptr;
       char* end_h = nullptr;
       excitatory(j, i) = std::strtod(e_text.c_str(), &end_e);

@@ -8,8 +8,8 @@ namespace actions {
 namespace {
 const char* const kActionNames[kActionCount] = {"none", "forward", "backward", "sit", "stand", "stop"};
 const char* const kEventNames[] = {"started", "finished", "preempted", "refused"};
-const char* const kBlockNames[kBlockCount] = {"", "not running", "fallen", "paused", "emergency stop",
-                                              "unknown action"};
+const char* const kBlockNames[kBlockCount] = {"",       "not running",    "fallen",
+                                              "paused", "emergency stop", "unknown action"};
 }  // namespace
 
 ActionTiming default_timing() {
@@ -21,8 +21,12 @@ ActionTiming default_timing() {
 const char* action_name(Action action) {
   return action >= 0 && action < kActionCount ? kActionNames[action] : "unknown";
 }
-const char* event_name(EventKind kind) { return kind >= kStarted && kind <= kRefused ? kEventNames[kind] : "unknown"; }
-const char* block_name(Block reason) { return reason >= 0 && reason < kBlockCount ? kBlockNames[reason] : "unknown"; }
+const char* event_name(EventKind kind) {
+  return kind >= kStarted && kind <= kRefused ? kEventNames[kind] : "unknown";
+}
+const char* block_name(Block reason) {
+  return reason >= 0 && reason < kBlockCount ? kBlockNames[reason] : "unknown";
+}
 
 bool parse_action(const char* name, Action* action) {
   for (int a = 0; a < kActionCount; ++a) {
@@ -49,11 +53,16 @@ ActionExecutor::ActionExecutor(motion::MotionGenerator& motion, const ActionTimi
 
 motion::Motion ActionExecutor::motion_for(Action action, const motion::MotionGenerator& motion) {
   switch (action) {
-    case kForward: return motion::kWalkForward;
-    case kBackward: return motion::kWalkBackward;
-    case kSit: return motion::kSit;
-    case kStand: return motion::kStand;
-    default: break;
+    case kForward:
+      return motion::kWalkForward;
+    case kBackward:
+      return motion::kWalkBackward;
+    case kSit:
+      return motion::kSit;
+    case kStand:
+      return motion::kStand;
+    default:
+      break;
   }
   /* stop (and a block) holds a posture where it is; only a walk becomes a stand. */
   const motion::Motion now = motion.current();
@@ -112,7 +121,8 @@ void ActionExecutor::next_frame(double targets[ers7::kJointCount]) {
     walk_started_ = motion_->walking();
     if (!walk_started_) walk_until_frame_ = frame_ + bout_frames();
   }
-  if (walking && frame_ >= walk_until_frame_ && motion_->current() != motion::kStand) motion_->request(motion::kStand);
+  if (walking && frame_ >= walk_until_frame_ && motion_->current() != motion::kStand)
+    motion_->request(motion::kStand);
   motion_->next_frame(targets);
   if (!finished_ && action_done()) {
     finished_ = true;

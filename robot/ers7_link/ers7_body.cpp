@@ -64,10 +64,14 @@ hal::Posture posture_of(const openr::LinkSensorFrame& f) {
   if (f.walking) return hal::Posture::kWalking;
   if (!f.settled) return hal::Posture::kMoving;
   switch (f.key_pose) {
-    case motion::kPoseSit: return hal::Posture::kSitting;
-    case motion::kPoseLie: return hal::Posture::kLying;
-    case motion::kPoseStand: return hal::Posture::kStanding;
-    default: return hal::Posture::kMoving;
+    case motion::kPoseSit:
+      return hal::Posture::kSitting;
+    case motion::kPoseLie:
+      return hal::Posture::kLying;
+    case motion::kPoseStand:
+      return hal::Posture::kStanding;
+    default:
+      return hal::Posture::kMoving;
   }
 }
 
@@ -80,9 +84,11 @@ void convert(const openr::LinkSensorFrame& in, const hal::BallSighting& ball, ha
   for (int k = 0; k < ers7::kFramesPerUpdate; ++k) {
     const openr::LinkSample& s = in.samples[k];
     hal::SensorSample& h = out.samples[static_cast<std::size_t>(k)];
-    for (int j = 0; j < ers7::kJointCount; ++j) h.joint_angles_rad[static_cast<std::size_t>(j)] = s.joint_urad[j] * 1e-6;
+    for (int j = 0; j < ers7::kJointCount; ++j)
+      h.joint_angles_rad[static_cast<std::size_t>(j)] = s.joint_urad[j] * 1e-6;
     for (int a = 0; a < 3; ++a) h.accelerometer_mps2[static_cast<std::size_t>(a)] = s.accel_um_s2[a] * 1e-6;
-    for (int leg = 0; leg < ers7::kLegCount; ++leg) h.paw_contact[static_cast<std::size_t>(leg)] = s.paw[leg] != 0;
+    for (int leg = 0; leg < ers7::kLegCount; ++leg)
+      h.paw_contact[static_cast<std::size_t>(leg)] = s.paw[leg] != 0;
     h.head_touch = s.head_touch;
     h.back_front_touch = s.back_front_touch;
     h.back_middle_touch = s.back_middle_touch;
@@ -99,17 +105,20 @@ void convert(const openr::LinkSensorFrame& in, const hal::BallSighting& ball, ha
 }
 
 std::uint64_t now_us() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                        Clock::now().time_since_epoch()).count());
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count());
 }
 
 }  // namespace
 
 const char* link_state_name(LinkState state) {
   switch (state) {
-    case LinkState::kConnecting: return "connecting";
-    case LinkState::kUp: return "up";
-    case LinkState::kDown: return "down";
+    case LinkState::kConnecting:
+      return "connecting";
+    case LinkState::kUp:
+      return "up";
+    case LinkState::kDown:
+      return "down";
   }
   return "unknown";
 }
@@ -131,7 +140,8 @@ std::vector<std::uint8_t> load_key_file(const std::string& path) {
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   std::uint8_t key[kMaxKeyBytes];
   const int size = parse_key_text(text.c_str(), key);
-  if (size == 0) throw std::runtime_error("the key file " + path + " holds no key: 32 to 128 hex digits expected");
+  if (size == 0)
+    throw std::runtime_error("the key file " + path + " holds no key: 32 to 128 hex digits expected");
   return {key, key + size};
 }
 
@@ -298,8 +308,10 @@ void Ers7Body::Link::serve() {
     take_frames();
     if (fd < 0) return;
     const auto now = Clock::now();
-    if (stage != Stage::kUp && now > handshake_deadline) return go_down("the handshake did not complete in 1 s");
-    if (stage == Stage::kUp && now - last_heard > config.silence_timeout) return go_down("the robot fell silent");
+    if (stage != Stage::kUp && now > handshake_deadline)
+      return go_down("the handshake did not complete in 1 s");
+    if (stage == Stage::kUp && now - last_heard > config.silence_timeout)
+      return go_down("the robot fell silent");
     if (stage == Stage::kUp) send_due(now);
   }
   close_socket();
@@ -471,7 +483,8 @@ void Ers7Body::Link::send_due(Clock::time_point now) {
       have_command = true;
     }
   }
-  if (have_command && !send_bytes(out, session.seal_command(command, out))) return go_down("cannot send a command");
+  if (have_command && !send_bytes(out, session.seal_command(command, out)))
+    return go_down("cannot send a command");
   if (now >= next_heartbeat) {
     next_heartbeat = now + kHeartbeatEvery;
     if (!send_bytes(out, session.seal_heartbeat({now_us()}, out))) return go_down("cannot send a heartbeat");
@@ -490,7 +503,8 @@ void Ers7Body::configure() {
   }
   const int s = config_.camera_scale;
   if (s != 1 && s != 2 && s != 4) throw std::runtime_error("camera scale must be 1, 2 or 4");
-  if (config_.camera_fps < 0 || config_.camera_fps > ers7::kCameraFps) throw std::runtime_error("camera fps 0..30");
+  if (config_.camera_fps < 0 || config_.camera_fps > ers7::kCameraFps)
+    throw std::runtime_error("camera fps 0..30");
   link_ = std::make_unique<Link>(config_);
   health_ = hal::Health::kConfigured;
 }

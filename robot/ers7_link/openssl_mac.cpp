@@ -20,7 +20,8 @@ void OpenSslMac::hmac(const std::uint8_t* key, std::size_t key_size, const std::
   char digest[] = "SHA256";
   const OSSL_PARAM params[] = {OSSL_PARAM_construct_utf8_string(OSSL_MAC_PARAM_DIGEST, digest, 0),
                                OSSL_PARAM_construct_end()};
-  // OpenSSL refuses an empty key; HMAC pads every key with zeros to a block, so one zero byte is the same key.
+  // OpenSSL refuses an empty key; HMAC pads every key with zeros to a block, so one zero byte is the same
+  // key.
   const std::uint8_t zero = 0;
   if (key_size == 0) key = &zero, key_size = 1;
   EVP_MAC_CTX* context = EVP_MAC_CTX_new(mac_);
@@ -34,7 +35,8 @@ void OpenSslMac::hmac(const std::uint8_t* key, std::size_t key_size, const std::
 }
 
 void random_bytes(std::span<std::uint8_t> out) {
-  if (RAND_bytes(out.data(), static_cast<int>(out.size())) != 1) throw std::runtime_error("OpenSSL has no randomness");
+  if (RAND_bytes(out.data(), static_cast<int>(out.size())) != 1)
+    throw std::runtime_error("OpenSSL has no randomness");
 }
 
 void openssl_sha256(std::span<const std::uint8_t> data, std::uint8_t out[32]) {

@@ -20,7 +20,8 @@ int PcSession::hello(Frame& out, int camera_fps, int camera_scale) {
   challenged_ = keyed_ = up_ = false;
   send_sequence_ = 0;
   replay_.reset();
-  return seal_frame(out.data(), kHello, encode_hello(h, out.data() + kHeaderBytes), 0, kToRobot, nullptr, mac_);
+  return seal_frame(out.data(), kHello, encode_hello(h, out.data() + kHeaderBytes), 0, kToRobot, nullptr,
+                    mac_);
 }
 
 int PcSession::answer_challenge(const FrameView& view, Frame& out) {
@@ -29,7 +30,8 @@ int PcSession::answer_challenge(const FrameView& view, Frame& out) {
   std::copy(challenge.server_nonce, challenge.server_nonce + kNonceBytes, server_nonce_.begin());
   const int psk_size = static_cast<int>(psk_.size());
   std::uint8_t expected[kProofBytes];
-  handshake_value(kRobotProofLabel, psk_.data(), psk_size, client_nonce_.data(), server_nonce_.data(), mac_, expected);
+  handshake_value(kRobotProofLabel, psk_.data(), psk_size, client_nonce_.data(), server_nonce_.data(), mac_,
+                  expected);
   // Only a robot that holds the key can answer our nonce: anyone else is not our dog.
   if (CRYPTO_memcmp(expected, challenge.robot_proof, kProofBytes) != 0) return 0;
   challenged_ = true;
@@ -39,8 +41,8 @@ int PcSession::answer_challenge(const FrameView& view, Frame& out) {
   handshake_value(kSessionKeyLabel, psk_.data(), psk_size, client_nonce_.data(), server_nonce_.data(), mac_,
                   session_key_.data());
   keyed_ = true;
-  return seal_frame(out.data(), kResponse, encode_response(response, out.data() + kHeaderBytes), 0, kToRobot, nullptr,
-                    mac_);
+  return seal_frame(out.data(), kResponse, encode_response(response, out.data() + kHeaderBytes), 0, kToRobot,
+                    nullptr, mac_);
 }
 
 bool PcSession::accept_welcome(const FrameView& view, Welcome& welcome) {
@@ -63,7 +65,8 @@ int PcSession::seal_heartbeat(const Heartbeat& heartbeat, Frame& out) {
 }
 
 Verdict PcSession::open(const FrameView& view) {
-  if (!keyed_ || !direction_allows(view.type, kToPc) || is_handshake(view.type)) return Verdict::kUnauthenticated;
+  if (!keyed_ || !direction_allows(view.type, kToPc) || is_handshake(view.type))
+    return Verdict::kUnauthenticated;
   if (!mac_valid(view, kToPc, session_key_.data(), mac_)) return Verdict::kUnauthenticated;
   return replay_.accept(view.sequence) ? Verdict::kAccepted : Verdict::kReplayed;
 }

@@ -20,9 +20,12 @@ void read_touch(const Reader& reader, const YAML::Node& node, const std::string&
   reader.require_map(node, key);
   for (const auto& field : node) {
     const auto name = field.first.as<std::string>();
-    if (name == "on") out.on = reader.number<int>(field.second, key + ".on");
-    else if (name == "off") out.off = reader.number<int>(field.second, key + ".off");
-    else reader.fail(field.first, key + "." + name, "unknown key (known: on, off)");
+    if (name == "on")
+      out.on = reader.number<int>(field.second, key + ".on");
+    else if (name == "off")
+      out.off = reader.number<int>(field.second, key + ".off");
+    else
+      reader.fail(field.first, key + "." + name, "unknown key (known: on, off)");
   }
   if (out.on < 1 || out.on > 255) reader.fail(node, key + ".on", "must be from 1 to 255");
   if (out.off < 0 || out.off > out.on) reader.fail(node, key + ".off", "must be from 0 to on");
@@ -33,11 +36,16 @@ void read_touch_section(const Reader& reader, const YAML::Node& node, Calibratio
   for (const auto& entry : node) {
     const auto name = entry.first.as<std::string>();
     const auto key = "touch." + name;
-    if (name == "head") read_touch(reader, entry.second, key, c.head);
-    else if (name == "back_front") read_touch(reader, entry.second, key, c.back_front);
-    else if (name == "back_middle") read_touch(reader, entry.second, key, c.back_middle);
-    else if (name == "back_rear") read_touch(reader, entry.second, key, c.back_rear);
-    else reader.fail(entry.first, key, "unknown sensor (known: head, back_front, back_middle, back_rear)");
+    if (name == "head")
+      read_touch(reader, entry.second, key, c.head);
+    else if (name == "back_front")
+      read_touch(reader, entry.second, key, c.back_front);
+    else if (name == "back_middle")
+      read_touch(reader, entry.second, key, c.back_middle);
+    else if (name == "back_rear")
+      read_touch(reader, entry.second, key, c.back_rear);
+    else
+      reader.fail(entry.first, key, "unknown sensor (known: head, back_front, back_middle, back_rear)");
   }
 }
 
@@ -46,7 +54,8 @@ void read_chest_section(const Reader& reader, const YAML::Node& node, Calibratio
   static const char* const postures[kPostureCount] = {"standing", "walking", "sitting", "lying", "moving"};
   for (const auto& entry : node) {
     const auto name = entry.first.as<std::string>();
-    if (name != "hand_below_m") reader.fail(entry.first, "chest." + name, "unknown key (known: hand_below_m)");
+    if (name != "hand_below_m")
+      reader.fail(entry.first, "chest." + name, "unknown key (known: hand_below_m)");
     reader.require_map(entry.second, "chest.hand_below_m");
     for (const auto& posture : entry.second) {
       const auto which = posture.first.as<std::string>();
@@ -55,9 +64,11 @@ void read_chest_section(const Reader& reader, const YAML::Node& node, Calibratio
       for (int p = 0; p < kPostureCount; ++p) {
         if (which == postures[p]) index = p;
       }
-      if (index < 0) reader.fail(posture.first, key, "unknown posture (known: standing, walking, sitting, lying, moving)");
+      if (index < 0)
+        reader.fail(posture.first, key, "unknown posture (known: standing, walking, sitting, lying, moving)");
       const double metres = reader.number<double>(posture.second, key);
-      if (!(metres >= 0.0 && metres <= 1.0)) reader.fail(posture.second, key, "must be from 0 to 1 m (0 turns it off)");
+      if (!(metres >= 0.0 && metres <= 1.0))
+        reader.fail(posture.second, key, "must be from 0 to 1 m (0 turns it off)");
       c.chest_hand_below_m[static_cast<std::size_t>(index)] = metres;
     }
   }
@@ -75,14 +86,17 @@ void read_ball_section(const Reader& reader, const YAML::Node& node, Calibration
   for (const auto& entry : node) {
     const auto name = entry.first.as<std::string>();
     const auto key = "ball." + name;
-    if (name == "cr") read_range(reader, entry.second, key, c.ball.cr_min, c.ball.cr_max);
-    else if (name == "cb") read_range(reader, entry.second, key, c.ball.cb_min, c.ball.cb_max);
+    if (name == "cr")
+      read_range(reader, entry.second, key, c.ball.cr_min, c.ball.cr_max);
+    else if (name == "cb")
+      read_range(reader, entry.second, key, c.ball.cb_min, c.ball.cb_max);
     else if (name == "min_pixels") {
       c.ball.min_pixels = reader.number<int>(entry.second, key);
       if (c.ball.min_pixels < 1) reader.fail(entry.second, key, "must be at least 1");
     } else if (name == "min_area") {
       c.ball.min_area = reader.number<double>(entry.second, key);
-      if (!(c.ball.min_area >= 0.0 && c.ball.min_area < 1.0)) reader.fail(entry.second, key, "must be in [0, 1)");
+      if (!(c.ball.min_area >= 0.0 && c.ball.min_area < 1.0))
+        reader.fail(entry.second, key, "must be in [0, 1)");
     } else {
       reader.fail(entry.first, key, "unknown key (known: cr, cb, min_pixels, min_area)");
     }
@@ -99,15 +113,22 @@ Calibration parse_calibration(const std::string& yaml_text, const std::string& f
   if (!root.IsMap()) throw ConfigError(file, 1, "", "a calibration file is a YAML map");
   for (const auto& entry : root) {
     const auto name = entry.first.as<std::string>();
-    if (name == "robot") calibration.robot = entry.second.as<std::string>();
-    else if (name == "touch") read_touch_section(reader, entry.second, calibration);
-    else if (name == "chest") read_chest_section(reader, entry.second, calibration);
-    else if (name == "ball") read_ball_section(reader, entry.second, calibration);
-    else reader.fail(entry.first, name, "unknown section (known: robot, touch, chest, ball)");
+    if (name == "robot")
+      calibration.robot = entry.second.as<std::string>();
+    else if (name == "touch")
+      read_touch_section(reader, entry.second, calibration);
+    else if (name == "chest")
+      read_chest_section(reader, entry.second, calibration);
+    else if (name == "ball")
+      read_ball_section(reader, entry.second, calibration);
+    else
+      reader.fail(entry.first, name, "unknown section (known: robot, touch, chest, ball)");
   }
   return calibration;
 }
 
-Calibration load_calibration(const std::string& path) { return parse_calibration(core::read_config_text(path), path); }
+Calibration load_calibration(const std::string& path) {
+  return parse_calibration(core::read_config_text(path), path);
+}
 
 }  // namespace klopfdog::hal

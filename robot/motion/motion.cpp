@@ -16,7 +16,9 @@ double deg(double degrees) { return degrees * kPi / 180.0; }
 /* +1 for front legs, -1 for rear legs: "outward" along the body. */
 double outward_sign(int leg) { return leg < ers7::kLeftBack ? 1.0 : -1.0; }
 
-double lower_leg_length(int leg) { return leg < ers7::kLeftBack ? ers7::kLowerLegFront : ers7::kLowerLegRear; }
+double lower_leg_length(int leg) {
+  return leg < ers7::kLeftBack ? ers7::kLowerLegFront : ers7::kLowerLegRear;
+}
 
 /* A posture described the way one would place a dog: torso pitch (nose up positive),
  * where each paw sits relative to its shoulder in the world (forward, and how far
@@ -111,9 +113,12 @@ void gait_paw_offset(const GaitParameters& gait, double p, double* ahead, double
 /* The route graph is a tree rooted at stand. */
 KeyPose parent_of(KeyPose pose) {
   switch (pose) {
-    case kPoseSit: return kPoseSitHalf;
-    case kPoseLie: return kPoseCrouch;
-    default: return kPoseStand;
+    case kPoseSit:
+      return kPoseSitHalf;
+    case kPoseLie:
+      return kPoseCrouch;
+    default:
+      return kPoseStand;
   }
 }
 
@@ -204,9 +209,12 @@ Pose key_pose(KeyPose which) {
 
 KeyPose pose_of(Motion motion) {
   switch (motion) {
-    case kSit: return kPoseSit;
-    case kLie: return kPoseLie;
-    default: return kPoseStand;
+    case kSit:
+      return kPoseSit;
+    case kLie:
+      return kPoseLie;
+    default:
+      return kPoseStand;
   }
 }
 
@@ -285,7 +293,8 @@ void MotionGenerator::advance_segment(double targets[ers7::kJointCount]) {
   const double blend = 0.5 * (1.0 - std::cos(kPi * s));
   const Pose& from = poses_[node_];
   const Pose& to = poses_[segment_to_];
-  for (int j = 0; j < ers7::kJointCount; ++j) targets[j] = from.joints[j] + blend * (to.joints[j] - from.joints[j]);
+  for (int j = 0; j < ers7::kJointCount; ++j)
+    targets[j] = from.joints[j] + blend * (to.joints[j] - from.joints[j]);
   if (segment_frame_ >= segment_frames_) {
     node_ = segment_to_;
     mode_ = kModeHold;
@@ -318,7 +327,8 @@ void MotionGenerator::write_gait_targets(double targets[ers7::kJointCount]) cons
   for (int leg = 0; leg < ers7::kLegCount; ++leg) {
     double u = 0.0;
     double w = 0.0;
-    leg_forward_kinematics(leg, stand.joints[ers7::leg_joint(leg, 0)], stand.joints[ers7::leg_joint(leg, 2)], &u, &w);
+    leg_forward_kinematics(leg, stand.joints[ers7::leg_joint(leg, 0)], stand.joints[ers7::leg_joint(leg, 2)],
+                           &u, &w);
     double p = gait_cycle_ + trot_offset(leg);
     p -= std::floor(p);
     double ahead = 0.0;

@@ -22,15 +22,23 @@ const char* const kJointLocators[ers7::kJointCount] = {
     "PRM:/r3/c1-Joint2:31", "PRM:/r3/c1/c2-Joint2:32", "PRM:/r3/c1/c2/c3-Joint2:33",
     "PRM:/r5/c1-Joint2:51", "PRM:/r5/c1/c2-Joint2:52", "PRM:/r5/c1/c2/c3-Joint2:53",
     "PRM:/r1/c1-Joint2:11", "PRM:/r1/c1/c2-Joint2:12", "PRM:/r1/c1/c2/c3-Joint2:13",
-    "PRM:/r6/c1-Joint2:61", "PRM:/r6/c2-Joint2:62",
-    "PRM:/r1/c1/c2/c3/c4-Joint2:14"};
+    "PRM:/r6/c1-Joint2:61", "PRM:/r6/c2-Joint2:62",    "PRM:/r1/c1/c2/c3/c4-Joint2:14"};
 
-const char* const kSensorLocators[kBodySensorCount] = {
-    "PRM:/a1-Sensor:a1", "PRM:/a2-Sensor:a2", "PRM:/a3-Sensor:a3", "PRM:/p1-Sensor:p1",
-    "PRM:/r1/c1/c2/c3/t1-Sensor:t1", "PRM:/t4-Sensor:t4", "PRM:/t3-Sensor:t3", "PRM:/t2-Sensor:t2",
-    "PRM:/r1/c1/c2/c3/c4/s5-Sensor:s5", "PRM:/r1/c1/c2/c3/p1-Sensor:p1", "PRM:/r1/c1/c2/c3/p2-Sensor:p2",
-    "PRM:/r2/c1/c2/c3/c4-Sensor:24", "PRM:/r4/c1/c2/c3/c4-Sensor:44", "PRM:/r3/c1/c2/c3/c4-Sensor:34",
-    "PRM:/r5/c1/c2/c3/c4-Sensor:54"};
+const char* const kSensorLocators[kBodySensorCount] = {"PRM:/a1-Sensor:a1",
+                                                       "PRM:/a2-Sensor:a2",
+                                                       "PRM:/a3-Sensor:a3",
+                                                       "PRM:/p1-Sensor:p1",
+                                                       "PRM:/r1/c1/c2/c3/t1-Sensor:t1",
+                                                       "PRM:/t4-Sensor:t4",
+                                                       "PRM:/t3-Sensor:t3",
+                                                       "PRM:/t2-Sensor:t2",
+                                                       "PRM:/r1/c1/c2/c3/c4/s5-Sensor:s5",
+                                                       "PRM:/r1/c1/c2/c3/p1-Sensor:p1",
+                                                       "PRM:/r1/c1/c2/c3/p2-Sensor:p2",
+                                                       "PRM:/r2/c1/c2/c3/c4-Sensor:24",
+                                                       "PRM:/r4/c1/c2/c3/c4-Sensor:44",
+                                                       "PRM:/r3/c1/c2/c3/c4-Sensor:34",
+                                                       "PRM:/r5/c1/c2/c3/c4-Sensor:54"};
 
 }  // namespace openr
 }  // namespace klopfdog
@@ -54,12 +62,12 @@ const int kGroupFirst[] = {0, 3, 6, 9, 12, 15};
 const int kGroupEnd[] = {3, 6, 9, 12, 15, 18};
 
 const double kMicro = 1.0e6;
-const double kRampStepRad = 0.015;    /* per 8 ms: 1.9 rad/s, gentle for a dog getting up */
+const double kRampStepRad = 0.015; /* per 8 ms: 1.9 rad/s, gentle for a dog getting up */
 /* Sensor frames come from the hardware every 32 ms: the robot's wall clock. A command is
  * taken at the first frame after it arrived (up to 32 ms later), so 14 frames (448 ms)
  * from there halt the dog 448..480 ms after the last valid frame: always within 500 ms. */
 const long kLinkSilenceFrames = 14;
-const long kHealthEveryFrames = 8;    /* a health report every 256 ms, and on every change */
+const long kHealthEveryFrames = 8; /* a health report every 256 ms, and on every change */
 
 }  // namespace
 
@@ -121,7 +129,8 @@ OStatus KlopfBody::DoStart(const OSystemEvent&) {
   entries.receive = Extra_Entry[entryReceiveCont];
   entries.send = Extra_Entry[entrySendCont];
   entries.close = Extra_Entry[entryCloseCont];
-  if (!ant_link_.start(myOID_, entries, kLinkPort, link_config_)) OSYSLOG1((osyslogWARNING, "klopfdog: no link to the PC"));
+  if (!ant_link_.start(myOID_, entries, kLinkPort, link_config_))
+    OSYSLOG1((osyslogWARNING, "klopfdog: no link to the PC"));
   return oSUCCESS;
 }
 
@@ -193,8 +202,9 @@ void KlopfBody::new_command_regions() {
       OSYSLOG1((osyslogERROR, "klopfdog: no memory for joint commands"));
       continue;
     }
-    regions_[i] = new RCRegion(vector->vectorInfo.memRegionID, static_cast<offset_t>(vector->vectorInfo.offset),
-                               vector, vector->vectorInfo.totalSize);
+    regions_[i] =
+        new RCRegion(vector->vectorInfo.memRegionID, static_cast<offset_t>(vector->vectorInfo.offset), vector,
+                     vector->vectorInfo.totalSize);
     vector->SetNumData(ers7::kJointCount);
     for (int j = 0; j < ers7::kJointCount; ++j) {
       vector->GetInfo(j)->Set(odataJOINT_COMMAND2, joint_ids_[j], ers7::kFramesPerUpdate);
@@ -269,7 +279,8 @@ void KlopfBody::NotifySensor(const ONotifyEvent& event) {
 }
 
 void KlopfBody::NotifyImage(const ONotifyEvent& event) {
-  OFbkImageVectorData* vector = const_cast<OFbkImageVectorData*>(static_cast<const OFbkImageVectorData*>(event.Data(0)));
+  OFbkImageVectorData* vector =
+      const_cast<OFbkImageVectorData*>(static_cast<const OFbkImageVectorData*>(event.Data(0)));
   OFbkImageInfo* info = vector->GetInfo(ofbkimageLAYER_H);
   byte* data = vector->GetData(ofbkimageLAYER_H);
   const OFbkImage y(info, data, ofbkimageBAND_Y);
@@ -295,10 +306,11 @@ void KlopfBody::watch_power() {
   const bool paused = (status.robotStatus & orsbPAUSE) != 0;
   const int percent = status.remainingCapacity;
   const double celsius = status.temperature / 100.0;
-  const bool low = percent < limits_.battery_low_percent || (status.robotStatus & orsbBATTERY_CAPACITY_LOW) != 0;
+  const bool low =
+      percent < limits_.battery_low_percent || (status.robotStatus & orsbBATTERY_CAPACITY_LOW) != 0;
   const bool critical = percent < limits_.battery_critical_percent;
-  const bool hot = celsius >= limits_.over_temperature_c ||
-                   (status.robotStatus & orsbBATTERY_OVER_TEMP_DISCHARGING) != 0;
+  const bool hot =
+      celsius >= limits_.over_temperature_c || (status.robotStatus & orsbBATTERY_OVER_TEMP_DISCHARGING) != 0;
   if (low != battery_low_ || critical != battery_critical_ || hot != over_temperature_ || paused != paused_) {
     health_dirty_ = true;
   }
@@ -336,7 +348,9 @@ void KlopfBody::take_link_commands() {
 
 void KlopfBody::carry_out(const LinkCommand& command) {
   switch (command.kind) {
-    case kCommandAction: executor_.command(command.action); break;
+    case kCommandAction:
+      executor_.command(command.action);
+      break;
     case kCommandEmergencyStop:
       if (state_ == kEmergencyStopped || state_ == kPausedByButton || state_ == kFallen) break;
       /* Halt at once: held_ is the last target sent, so the next buffer holds it
@@ -358,7 +372,8 @@ void KlopfBody::carry_out(const LinkCommand& command) {
         begin_power_up(actions::kFallen);
       }
       break;
-    case kCommandHeartbeat: break;
+    case kCommandHeartbeat:
+      break;
   }
 }
 
@@ -380,7 +395,8 @@ void KlopfBody::watch_fall() {
 void KlopfBody::watch_link_silence() {
   /* A PC that went away (its session ended) is silent at once; a quiet one after 448..480 ms. */
   const bool lost = ant_link_.take_session_lost();
-  if (!link_heard_ || link_silent_ || (!lost && sensor_frames_ - last_link_frame_ < kLinkSilenceFrames)) return;
+  if (!link_heard_ || link_silent_ || (!lost && sensor_frames_ - last_link_frame_ < kLinkSilenceFrames))
+    return;
   /* The PC has gone quiet: nobody is watching, so stop walking (the dog stands). */
   link_silent_ = true;
   health_dirty_ = true;
@@ -390,7 +406,9 @@ void KlopfBody::watch_link_silence() {
 
 void KlopfBody::step_safety() {
   switch (state_) {
-    case kWaitingForPose: begin_power_up(actions::kNotRunning); break;
+    case kWaitingForPose:
+      begin_power_up(actions::kNotRunning);
+      break;
     case kPoweringUp:
       if (gain_group_ < kGainGroups) {
         enable_gain_group(gain_group_++);
@@ -422,7 +440,8 @@ void KlopfBody::step_safety() {
         executor_.set_block(actions::kNotRunning);
       }
       break;
-    default: break;
+    default:
+      break;
   }
 }
 

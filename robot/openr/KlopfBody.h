@@ -27,9 +27,22 @@ namespace openr {
 
 /* The sensors the object reads besides the joints. */
 enum BodySensor {
-  kAccelForward = 0, kAccelLeft, kAccelUp, kChestIr, kHeadTouch, kBackFrontTouch, kBackMiddleTouch,
-  kBackRearTouch, kChinSwitch, kHeadNearIr, kHeadFarIr, kPawLeftFront, kPawRightFront, kPawLeftBack,
-  kPawRightBack, kBodySensorCount
+  kAccelForward = 0,
+  kAccelLeft,
+  kAccelUp,
+  kChestIr,
+  kHeadTouch,
+  kBackFrontTouch,
+  kBackMiddleTouch,
+  kBackRearTouch,
+  kChinSwitch,
+  kHeadNearIr,
+  kHeadFarIr,
+  kPawLeftFront,
+  kPawRightFront,
+  kPawLeftBack,
+  kPawRightBack,
+  kBodySensorCount
 };
 
 extern const char* const kJointLocators[ers7::kJointCount];
@@ -100,7 +113,7 @@ class KlopfBody : public OObject {
 
   OPrimitiveID joint_ids_[klopfdog::ers7::kJointCount];
   OPrimitiveID sensor_ids_[klopfdog::openr::kBodySensorCount];
-  int joint_index_[klopfdog::ers7::kJointCount];  /* where each primitive sits in the sensor vector */
+  int joint_index_[klopfdog::ers7::kJointCount]; /* where each primitive sits in the sensor vector */
   int sensor_index_[klopfdog::openr::kBodySensorCount];
   bool indices_resolved_;
   RCRegion* regions_[kCommandRegions];

@@ -14,12 +14,36 @@ const int kChunkFrameBytes = kHeaderBytes + kCameraChunkHeaderBytes + kCameraChu
 }  // namespace
 
 AntLink::AntLink(LinkMailbox& mailbox)
-    : mailbox_(&mailbox), send_buffer_(0), receive_buffer_(0), carried_(0), port_(0), started_(false),
-      connected_(false), sending_(false), closing_(false), session_lost_(false), config_(default_link_config()),
-      state_(kAwaitHello), send_sequence_(0), challenge_pending_(false), welcome_pending_(false),
-      pong_pending_(false), sessions_(0), bytes_sent_(0), camera_fps_(0), camera_scale_(2), image_width_(0),
-      image_height_(0), image_bytes_(0), image_sent_(0), image_number_(0), image_frame_(0), layers_seen_(0),
-      camera_credit_(0), images_sent_(0), clock_(0) {
+    : mailbox_(&mailbox),
+      send_buffer_(0),
+      receive_buffer_(0),
+      carried_(0),
+      port_(0),
+      started_(false),
+      connected_(false),
+      sending_(false),
+      closing_(false),
+      session_lost_(false),
+      config_(default_link_config()),
+      state_(kAwaitHello),
+      send_sequence_(0),
+      challenge_pending_(false),
+      welcome_pending_(false),
+      pong_pending_(false),
+      sessions_(0),
+      bytes_sent_(0),
+      camera_fps_(0),
+      camera_scale_(2),
+      image_width_(0),
+      image_height_(0),
+      image_bytes_(0),
+      image_sent_(0),
+      image_number_(0),
+      image_frame_(0),
+      layers_seen_(0),
+      camera_credit_(0),
+      images_sent_(0),
+      clock_(0) {
   entries_.listen = entries_.receive = entries_.send = entries_.close = UNDEF;
   memset(rejected_, 0, sizeof rejected_);
   memset(session_key_, 0, sizeof session_key_);
@@ -34,7 +58,8 @@ bool AntLink::start(OID& self, const Entries& entries, Port port, const LinkConf
   port_ = port;
   config_ = config;
   nonces_.stir(config_.nonce_seed, sizeof config_.nonce_seed);
-  if (config_.key_size == 0) OSYSLOG1((osyslogWARNING, "klopfdog: no link key configured; every PC is refused"));
+  if (config_.key_size == 0)
+    OSYSLOG1((osyslogWARNING, "klopfdog: no link key configured; every PC is refused"));
   stack_ = antStackRef("IPStack");
   antEnvCreateSharedBufferMsg send_msg(kSendBytes);
   antEnvCreateSharedBufferMsg receive_msg(kReceiveBytes);
@@ -42,7 +67,8 @@ bool AntLink::start(OID& self, const Entries& entries, Port port, const LinkConf
   send_msg.Call(stack_, sizeof send_msg);
   receive_msg.Call(stack_, sizeof receive_msg);
   endpoint_msg.Call(stack_, sizeof endpoint_msg);
-  if (send_msg.error != ANT_SUCCESS || receive_msg.error != ANT_SUCCESS || endpoint_msg.error != ANT_SUCCESS) {
+  if (send_msg.error != ANT_SUCCESS || receive_msg.error != ANT_SUCCESS ||
+      endpoint_msg.error != ANT_SUCCESS) {
     OSYSLOG1((osyslogERROR, "klopfdog: the network stack refused buffers or an endpoint"));
     return false;
   }
@@ -197,8 +223,8 @@ void AntLink::handle_hello(const FrameView& view) {
   hello_ = hello;
   nonces_.stir(hello.client_nonce, kNonceBytes);
   nonces_.draw(challenge_.server_nonce, kNonceBytes);
-  handshake_value(kRobotProofLabel, config_.key, config_.key_size, hello_.client_nonce, challenge_.server_nonce, mac_,
-                  challenge_.robot_proof);
+  handshake_value(kRobotProofLabel, config_.key, config_.key_size, hello_.client_nonce,
+                  challenge_.server_nonce, mac_, challenge_.robot_proof);
   state_ = kAwaitResponse;
   challenge_pending_ = true;
 }
@@ -210,8 +236,8 @@ void AntLink::handle_response(const FrameView& view) {
     return;
   }
   uint8_t expected[kProofBytes];
-  handshake_value(kPcProofLabel, config_.key, config_.key_size, hello_.client_nonce, challenge_.server_nonce, mac_,
-                  expected);
+  handshake_value(kPcProofLabel, config_.key, config_.key_size, hello_.client_nonce, challenge_.server_nonce,
+                  mac_, expected);
   if (!equal_in_constant_time(expected, response.pc_proof, kProofBytes)) {
     /* Whoever this is does not hold the key: nothing more for them on this connection. */
     reject(kRejectUnauthenticated);
@@ -219,8 +245,8 @@ void AntLink::handle_response(const FrameView& view) {
     close();
     return;
   }
-  handshake_value(kSessionKeyLabel, config_.key, config_.key_size, hello_.client_nonce, challenge_.server_nonce, mac_,
-                  session_key_);
+  handshake_value(kSessionKeyLabel, config_.key, config_.key_size, hello_.client_nonce,
+                  challenge_.server_nonce, mac_, session_key_);
   state_ = kEstablished;
   send_sequence_ = 0;
   replay_.reset();
@@ -240,7 +266,8 @@ void AntLink::handle_session_frame(const FrameView& view) {
   }
   Command command;
   Heartbeat heartbeat;
-  const bool valid = view.type == kCommand ? decode_command(view, &command) : decode_heartbeat(view, &heartbeat);
+  const bool valid =
+      view.type == kCommand ? decode_command(view, &command) : decode_heartbeat(view, &heartbeat);
   if (!valid) {
     reject(kRejectInvalid);
     return;
@@ -409,7 +436,7 @@ int AntLink::append_camera(int at) {
     chunk.offset = static_cast<uint32_t>(image_sent_);
     chunk.data = image_ + image_sent_;
     chunk.size = image_bytes_ - image_sent_ < kCameraChunkDataBytes ? image_bytes_ - image_sent_
-                                                                     : kCameraChunkDataBytes;
+                                                                    : kCameraChunkDataBytes;
     const int before = at;
     at = append(at, kCameraChunk, encode_camera_chunk(chunk, send_buffer_ + at + kHeaderBytes));
     budget -= at - before;

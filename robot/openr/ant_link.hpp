@@ -36,7 +36,7 @@ enum RejectReason {
   kRejectCrc,
   kRejectUnauthenticated, /* bad MAC, data before the handshake, wrong direction, wrong proof */
   kRejectReplayed,
-  kRejectInvalid,         /* authenticated but a field out of range */
+  kRejectInvalid, /* authenticated but a field out of range */
   kRejectReasonCount
 };
 

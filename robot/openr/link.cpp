@@ -6,9 +6,9 @@ namespace klopfdog {
 namespace openr {
 
 const char* safety_state_name(SafetyState state) {
-  static const char* const kNames[kSafetyStateCount] = {
-      "waiting for pose", "powering up", "getting up", "running", "paused by button",
-      "fallen", "emergency stop", "halted for power"};
+  static const char* const kNames[kSafetyStateCount] = {"waiting for pose", "powering up",      "getting up",
+                                                        "running",          "paused by button", "fallen",
+                                                        "emergency stop",   "halted for power"};
   return state >= 0 && state < kSafetyStateCount ? kNames[state] : "unknown";
 }
 
@@ -28,7 +28,8 @@ void LinkMailbox::on_camera_layer(const CameraLayer& layer) {
   const uint8_t* const sources[3] = {layer.y, layer.cr, layer.cb};
   for (int p = 0; p < 3; ++p) {
     for (int row = 0; row < layer.height; ++row) {
-      memcpy(planes[p] + row * layer.width, sources[p] + row * layer.row_stride, static_cast<size_t>(layer.width));
+      memcpy(planes[p] + row * layer.width, sources[p] + row * layer.row_stride,
+             static_cast<size_t>(layer.width));
     }
   }
   camera_ = layer;

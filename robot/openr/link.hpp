@@ -20,12 +20,12 @@ namespace openr {
 
 /* One 8 ms sample in the robot's own units, as OPEN-R reports them. */
 struct LinkSample {
-  int32_t joint_urad[ers7::kJointCount];   /* ers7::Joint order */
-  int32_t accel_um_s2[3];                  /* forward, left, up (specific force: +9.81e6 up at rest) */
+  int32_t joint_urad[ers7::kJointCount]; /* ers7::Joint order */
+  int32_t accel_um_s2[3];                /* forward, left, up (specific force: +9.81e6 up at rest) */
   int32_t head_touch, back_front_touch, back_middle_touch, back_rear_touch; /* raw AD */
-  int32_t chin;                            /* 0 or 1 */
-  int32_t paw[ers7::kLegCount];            /* 0 or 1, ers7::Leg order */
-  int32_t chest_um, head_near_um, head_far_um; /* IR distances, micrometres */
+  int32_t chin;                                                             /* 0 or 1 */
+  int32_t paw[ers7::kLegCount];                                             /* 0 or 1, ers7::Leg order */
+  int32_t chest_um, head_near_um, head_far_um;                              /* IR distances, micrometres */
 };
 
 enum SafetyState {
@@ -48,9 +48,9 @@ struct LinkSensorFrame {
   LinkSample samples[ers7::kFramesPerUpdate];
   actions::Action action; /* being carried out */
   bool action_finished;
-  int key_pose;           /* motion::KeyPose last passed */
+  int key_pose; /* motion::KeyPose last passed */
   bool walking;
-  bool settled;           /* the motion module has reached its pose */
+  bool settled; /* the motion module has reached its pose */
   SafetyState state;
 };
 

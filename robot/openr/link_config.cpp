@@ -79,7 +79,8 @@ bool parse_link_config(const char* text, LinkConfig* config, char* error, size_t
       ok = apply(line, value, config);
     }
     if (!ok) {
-      snprintf(error, error_size, "line %d: expected key, camera_fps or camera_scale = a valid value", number);
+      snprintf(error, error_size, "line %d: expected key, camera_fps or camera_scale = a valid value",
+               number);
       return false;
     }
   }

@@ -6,9 +6,9 @@ namespace klopfdog {
 namespace openr {
 
 namespace {
-const double kTooLittleForce = 3.0;    /* m/s^2 */
-const double kFallenCos = 0.5;         /* 60 degrees from up */
-const double kUprightCos = 0.906;      /* 25 degrees from up */
+const double kTooLittleForce = 3.0; /* m/s^2 */
+const double kFallenCos = 0.5;      /* 60 degrees from up */
+const double kUprightCos = 0.906;   /* 25 degrees from up */
 }  // namespace
 
 bool FallDetector::add_sample(double forward, double left, double up) {
@@ -45,9 +45,12 @@ motion::KeyPose nearest_key_pose(const double joints[ers7::kJointCount]) {
 
 motion::Motion motion_holding(motion::KeyPose pose) {
   switch (pose) {
-    case motion::kPoseSit: return motion::kSit;
-    case motion::kPoseLie: return motion::kLie;
-    default: return motion::kStand;
+    case motion::kPoseSit:
+      return motion::kSit;
+    case motion::kPoseLie:
+      return motion::kLie;
+    default:
+      return motion::kStand;
   }
 }
 

@@ -25,8 +25,12 @@ const uint32_t kInitialState[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53
 inline uint32_t rotate_right(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 inline uint32_t choose(uint32_t x, uint32_t y, uint32_t z) { return (x & y) ^ (~x & z); }
 inline uint32_t majority(uint32_t x, uint32_t y, uint32_t z) { return (x & y) ^ (x & z) ^ (y & z); }
-inline uint32_t big_sigma0(uint32_t x) { return rotate_right(x, 2) ^ rotate_right(x, 13) ^ rotate_right(x, 22); }
-inline uint32_t big_sigma1(uint32_t x) { return rotate_right(x, 6) ^ rotate_right(x, 11) ^ rotate_right(x, 25); }
+inline uint32_t big_sigma0(uint32_t x) {
+  return rotate_right(x, 2) ^ rotate_right(x, 13) ^ rotate_right(x, 22);
+}
+inline uint32_t big_sigma1(uint32_t x) {
+  return rotate_right(x, 6) ^ rotate_right(x, 11) ^ rotate_right(x, 25);
+}
 inline uint32_t small_sigma0(uint32_t x) { return rotate_right(x, 7) ^ rotate_right(x, 18) ^ (x >> 3); }
 inline uint32_t small_sigma1(uint32_t x) { return rotate_right(x, 17) ^ rotate_right(x, 19) ^ (x >> 10); }
 
@@ -50,7 +54,8 @@ void Sha256::compress(const uint8_t block[kSha256BlockBytes]) {
   uint32_t schedule[64];
   for (int t = 0; t < 16; ++t) schedule[t] = load_big_endian(block + 4 * t);
   for (int t = 16; t < 64; ++t) {
-    schedule[t] = small_sigma1(schedule[t - 2]) + schedule[t - 7] + small_sigma0(schedule[t - 15]) + schedule[t - 16];
+    schedule[t] =
+        small_sigma1(schedule[t - 2]) + schedule[t - 7] + small_sigma0(schedule[t - 15]) + schedule[t - 16];
   }
   uint32_t a = state_[0], b = state_[1], c = state_[2], d = state_[3];
   uint32_t e = state_[4], f = state_[5], g = state_[6], h = state_[7];
@@ -66,8 +71,14 @@ void Sha256::compress(const uint8_t block[kSha256BlockBytes]) {
     b = a;
     a = t1 + t2;
   }
-  state_[0] += a; state_[1] += b; state_[2] += c; state_[3] += d;
-  state_[4] += e; state_[5] += f; state_[6] += g; state_[7] += h;
+  state_[0] += a;
+  state_[1] += b;
+  state_[2] += c;
+  state_[3] += d;
+  state_[4] += e;
+  state_[5] += f;
+  state_[6] += g;
+  state_[7] += h;
 }
 
 void Sha256::update(const uint8_t* data, size_t size) {
@@ -130,7 +141,8 @@ void HmacSha256::finish(uint8_t mac[kSha256Bytes]) {
   outer.finish(mac);
 }
 
-void hmac_sha256(const uint8_t* key, size_t key_size, const uint8_t* data, size_t size, uint8_t mac[kSha256Bytes]) {
+void hmac_sha256(const uint8_t* key, size_t key_size, const uint8_t* data, size_t size,
+                 uint8_t mac[kSha256Bytes]) {
   HmacSha256 hmac(key, key_size);
   hmac.update(data, size);
   hmac.finish(mac);

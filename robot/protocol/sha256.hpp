@@ -42,7 +42,8 @@ class HmacSha256 {
   uint8_t outer_pad_[kSha256BlockBytes];
 };
 
-void hmac_sha256(const uint8_t* key, size_t key_size, const uint8_t* data, size_t size, uint8_t mac[kSha256Bytes]);
+void hmac_sha256(const uint8_t* key, size_t key_size, const uint8_t* data, size_t size,
+                 uint8_t mac[kSha256Bytes]);
 
 /* Compares without an early exit, so the time taken says nothing about where two MACs differ. */
 bool equal_in_constant_time(const uint8_t* a, const uint8_t* b, size_t size);

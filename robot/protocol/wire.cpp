@@ -20,11 +20,23 @@ class Writer {
  public:
   explicit Writer(uint8_t* out) : out_(out), at_(0) {}
   void u8(uint32_t v) { out_[at_++] = static_cast<uint8_t>(v); }
-  void u16(uint32_t v) { u8(v); u8(v >> 8); }
-  void u32(uint32_t v) { u16(v); u16(v >> 16); }
+  void u16(uint32_t v) {
+    u8(v);
+    u8(v >> 8);
+  }
+  void u32(uint32_t v) {
+    u16(v);
+    u16(v >> 16);
+  }
   void i32(int32_t v) { u32(static_cast<uint32_t>(v)); }
-  void u64(uint64_t v) { u32(static_cast<uint32_t>(v)); u32(static_cast<uint32_t>(v >> 32)); }
-  void bytes(const uint8_t* p, int n) { memcpy(out_ + at_, p, static_cast<size_t>(n)); at_ += n; }
+  void u64(uint64_t v) {
+    u32(static_cast<uint32_t>(v));
+    u32(static_cast<uint32_t>(v >> 32));
+  }
+  void bytes(const uint8_t* p, int n) {
+    memcpy(out_ + at_, p, static_cast<size_t>(n));
+    at_ += n;
+  }
   int size() const { return at_; }
 
  private:
@@ -34,17 +46,34 @@ class Writer {
 
 class Reader {
  public:
-  explicit Reader(const FrameView& view) : in_(view.payload), size_(view.payload_size), at_(0), failed_(false) {}
+  explicit Reader(const FrameView& view)
+      : in_(view.payload), size_(view.payload_size), at_(0), failed_(false) {}
   uint32_t u8() {
-    if (at_ + 1 > size_) { failed_ = true; return 0; }
+    if (at_ + 1 > size_) {
+      failed_ = true;
+      return 0;
+    }
     return in_[at_++];
   }
-  uint32_t u16() { const uint32_t lo = u8(); return lo | (u8() << 8); }
-  uint32_t u32() { const uint32_t lo = u16(); return lo | (u16() << 16); }
+  uint32_t u16() {
+    const uint32_t lo = u8();
+    return lo | (u8() << 8);
+  }
+  uint32_t u32() {
+    const uint32_t lo = u16();
+    return lo | (u16() << 16);
+  }
   int32_t i32() { return static_cast<int32_t>(u32()); }
-  uint64_t u64() { const uint64_t lo = u32(); return lo | (static_cast<uint64_t>(u32()) << 32); }
+  uint64_t u64() {
+    const uint64_t lo = u32();
+    return lo | (static_cast<uint64_t>(u32()) << 32);
+  }
   void bytes(uint8_t* p, int n) {
-    if (at_ + n > size_) { failed_ = true; memset(p, 0, static_cast<size_t>(n)); return; }
+    if (at_ + n > size_) {
+      failed_ = true;
+      memset(p, 0, static_cast<size_t>(n));
+      return;
+    }
     memcpy(p, in_ + at_, static_cast<size_t>(n));
     at_ += n;
   }
@@ -63,13 +92,19 @@ class Reader {
 bool zero_reserved(uint32_t v) { return v == 0; }
 bool flag(uint32_t flags, int bit) { return (flags >> bit) & 1u; }
 
-void put16(uint8_t* p, uint32_t v) { p[0] = static_cast<uint8_t>(v); p[1] = static_cast<uint8_t>(v >> 8); }
-void put32(uint8_t* p, uint32_t v) { put16(p, v); put16(p + 2, v >> 16); }
+void put16(uint8_t* p, uint32_t v) {
+  p[0] = static_cast<uint8_t>(v);
+  p[1] = static_cast<uint8_t>(v >> 8);
+}
+void put32(uint8_t* p, uint32_t v) {
+  put16(p, v);
+  put16(p + 2, v >> 16);
+}
 uint32_t get16(const uint8_t* p) { return uint32_t(p[0]) | (uint32_t(p[1]) << 8); }
 uint32_t get32(const uint8_t* p) { return get16(p) | (get16(p + 2) << 16); }
 
-void compute_mac(const uint8_t* frame, int covered, Direction direction, const uint8_t* key, const MacFunction& mac,
-                 uint8_t out[kSha256Bytes]) {
+void compute_mac(const uint8_t* frame, int covered, Direction direction, const uint8_t* key,
+                 const MacFunction& mac, uint8_t out[kSha256Bytes]) {
   const uint8_t label = static_cast<uint8_t>(direction);
   const uint8_t* pieces[2] = {&label, frame};
   const size_t sizes[2] = {1, static_cast<size_t>(covered)};
@@ -86,18 +121,30 @@ bool is_handshake(int type) { return type >= kHello && type <= kResponse; }
 
 int payload_bytes_of(int type) {
   switch (type) {
-    case kHello: return 20;
-    case kChallenge: return kNonceBytes + kProofBytes;
-    case kResponse: return kProofBytes;
-    case kWelcome: return 10;
-    case kCommand: return 8;
-    case kHeartbeat: return 8;
-    case kSensor: return kSensorBytes;
-    case kHealth: return 20;
-    case kEvent: return 8;
-    case kPong: return 16;
-    case kCameraChunk: return kCameraChunkHeaderBytes + kCameraChunkDataBytes;
-    default: return -1;
+    case kHello:
+      return 20;
+    case kChallenge:
+      return kNonceBytes + kProofBytes;
+    case kResponse:
+      return kProofBytes;
+    case kWelcome:
+      return 10;
+    case kCommand:
+      return 8;
+    case kHeartbeat:
+      return 8;
+    case kSensor:
+      return kSensorBytes;
+    case kHealth:
+      return 20;
+    case kEvent:
+      return 8;
+    case kPong:
+      return 16;
+    case kCameraChunk:
+      return kCameraChunkHeaderBytes + kCameraChunkDataBytes;
+    default:
+      return -1;
   }
 }
 
@@ -114,7 +161,7 @@ void BuiltinMac::hmac(const uint8_t* key, size_t key_size, const uint8_t* const*
 }
 
 const char* parse_result_name(ParseResult result) {
-  static const char* const kNames[kParseResultCount] = {"parsed",   "need more", "bad magic", "bad version",
+  static const char* const kNames[kParseResultCount] = {"parsed",   "need more",  "bad magic", "bad version",
                                                         "bad type", "bad length", "bad flags", "bad crc"};
   return result >= 0 && result < kParseResultCount ? kNames[result] : "unknown";
 }
@@ -128,8 +175,8 @@ ParseResult parse_frame(const uint8_t* in, int available, FrameView* view) {
   const int type = in[3];
   const int length = static_cast<int>(get16(in + 4));
   const int expected = payload_bytes_of(type);
-  const bool length_ok = type == kCameraChunk ? length > kCameraChunkHeaderBytes && length <= expected
-                                              : length == expected;
+  const bool length_ok =
+      type == kCameraChunk ? length > kCameraChunkHeaderBytes && length <= expected : length == expected;
   if (length > kMaxPayloadBytes || !length_ok) return kBadLength;
   if (get16(in + 6) != 0) return kBadFlags;
   const int size = kHeaderBytes + length + kTrailerBytes;
@@ -288,7 +335,8 @@ bool decode_command(const FrameView& view, Command* command) {
   const uint32_t action = r.u8();
   const bool reserved = zero_reserved(r.u16());
   command->answers_frame = r.u32();
-  if (!r.complete() || !reserved || kind > openr::kCommandHeartbeat || action >= actions::kActionCount) return false;
+  if (!r.complete() || !reserved || kind > openr::kCommandHeartbeat || action >= actions::kActionCount)
+    return false;
   command->command.kind = static_cast<openr::LinkCommandKind>(kind);
   command->command.action = static_cast<actions::Action>(action);
   return true;
@@ -378,8 +426,9 @@ bool decode_sensor(const FrameView& view, openr::LinkSensorFrame* frame) {
     s.head_near_um = r.i32();
     s.head_far_um = r.i32();
   }
-  if (!r.complete() || !reserved || frame->sample_count != ers7::kFramesPerUpdate || action >= actions::kActionCount ||
-      finished > 1 || walking > 1 || settled > 1 || key_pose > 255 || state >= openr::kSafetyStateCount) {
+  if (!r.complete() || !reserved || frame->sample_count != ers7::kFramesPerUpdate ||
+      action >= actions::kActionCount || finished > 1 || walking > 1 || settled > 1 || key_pose > 255 ||
+      state >= openr::kSafetyStateCount) {
     return false;
   }
   frame->action = static_cast<actions::Action>(action);
@@ -396,8 +445,9 @@ int encode_health(const Health& health, uint8_t* out) {
   Writer w(out);
   w.u32(h.frame_number);
   w.u8(static_cast<uint32_t>(h.state));
-  w.u8((h.motor_power ? 1u : 0u) | (h.paused ? 2u : 0u) | (h.fallen ? 4u : 0u) | (h.emergency_stop ? 8u : 0u) |
-       (h.battery_low ? 16u : 0u) | (h.over_temperature ? 32u : 0u) | (h.link_silent ? 64u : 0u));
+  w.u8((h.motor_power ? 1u : 0u) | (h.paused ? 2u : 0u) | (h.fallen ? 4u : 0u) |
+       (h.emergency_stop ? 8u : 0u) | (h.battery_low ? 16u : 0u) | (h.over_temperature ? 32u : 0u) |
+       (h.link_silent ? 64u : 0u));
   w.u8(static_cast<uint32_t>(h.battery_percent < 0 ? 0 : h.battery_percent > 100 ? 100 : h.battery_percent));
   w.u8(0);
   w.i32(static_cast<int32_t>(h.temperature_c * 100.0 + (h.temperature_c >= 0 ? 0.5 : -0.5)));
@@ -418,7 +468,8 @@ bool decode_health(const FrameView& view, Health* health) {
   h.temperature_c = r.i32() / 100.0;
   h.command_underruns = static_cast<long>(r.u32());
   health->rejected = r.u32();
-  if (!r.complete() || !reserved || state >= openr::kSafetyStateCount || flags > 127 || h.battery_percent > 100) {
+  if (!r.complete() || !reserved || state >= openr::kSafetyStateCount || flags > 127 ||
+      h.battery_percent > 100) {
     return false;
   }
   h.state = static_cast<openr::SafetyState>(state);
@@ -481,7 +532,8 @@ bool decode_camera_chunk(const FrameView& view, CameraChunk* chunk) {
   chunk->offset = r.u32();
   chunk->data = r.rest();
   chunk->size = r.left();
-  const uint32_t image_bytes = 3u * static_cast<uint32_t>(chunk->width) * static_cast<uint32_t>(chunk->height);
+  const uint32_t image_bytes =
+      3u * static_cast<uint32_t>(chunk->width) * static_cast<uint32_t>(chunk->height);
   return chunk->size > 0 && chunk->size <= kCameraChunkDataBytes && chunk->width > 0 &&
          chunk->width <= kMaxCameraWidth && chunk->height > 0 && chunk->height <= kMaxCameraHeight &&
          chunk->offset < image_bytes && static_cast<uint32_t>(chunk->size) <= image_bytes - chunk->offset;
@@ -489,8 +541,9 @@ bool decode_camera_chunk(const FrameView& view, CameraChunk* chunk) {
 
 /* ---- the handshake ---- */
 
-void handshake_value(const char* label, const uint8_t* psk, int psk_size, const uint8_t client_nonce[kNonceBytes],
-                     const uint8_t server_nonce[kNonceBytes], const MacFunction& mac, uint8_t out[32]) {
+void handshake_value(const char* label, const uint8_t* psk, int psk_size,
+                     const uint8_t client_nonce[kNonceBytes], const uint8_t server_nonce[kNonceBytes],
+                     const MacFunction& mac, uint8_t out[32]) {
   const uint8_t* pieces[3] = {reinterpret_cast<const uint8_t*>(label), client_nonce, server_nonce};
   const size_t sizes[3] = {strlen(label), kNonceBytes, kNonceBytes};
   mac.hmac(psk, static_cast<size_t>(psk_size), pieces, sizes, 3, out);
@@ -509,13 +562,21 @@ int parse_key_text(const char* text, uint8_t key[kMaxKeyBytes]) {
   int digits = 0;
   bool in_comment = false;
   for (const char* p = text; *p != '\0'; ++p) {
-    if (*p == '\n') { in_comment = false; continue; }
+    if (*p == '\n') {
+      in_comment = false;
+      continue;
+    }
     if (in_comment || *p == ' ' || *p == '\t' || *p == '\r') continue;
-    if (*p == '#') { in_comment = true; continue; }
+    if (*p == '#') {
+      in_comment = true;
+      continue;
+    }
     const int v = hex_value(*p);
     if (v < 0 || digits == 2 * kMaxKeyBytes) return 0;
-    if (digits % 2 == 0) key[digits / 2] = static_cast<uint8_t>(v << 4);
-    else key[digits / 2] = static_cast<uint8_t>(key[digits / 2] | v);
+    if (digits % 2 == 0)
+      key[digits / 2] = static_cast<uint8_t>(v << 4);
+    else
+      key[digits / 2] = static_cast<uint8_t>(key[digits / 2] | v);
     ++digits;
   }
   return digits % 2 == 0 && digits >= 32 ? digits / 2 : 0;

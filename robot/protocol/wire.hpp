@@ -43,13 +43,13 @@ enum {
 };
 
 enum FrameType {
-  kHello = 0x01,      /* PC -> robot: client nonce, camera wishes */
-  kChallenge = 0x02,  /* robot -> PC: server nonce, the robot's proof */
-  kResponse = 0x03,   /* PC -> robot: the PC's proof */
-  kWelcome = 0x04,    /* robot -> PC: first authenticated frame; the settings in force */
-  kCommand = 0x10,    /* PC -> robot */
-  kHeartbeat = 0x11,  /* PC -> robot: keeps the watchdog quiet; echoed as a pong */
-  kSensor = 0x20,     /* robot -> PC, every 32 ms */
+  kHello = 0x01,     /* PC -> robot: client nonce, camera wishes */
+  kChallenge = 0x02, /* robot -> PC: server nonce, the robot's proof */
+  kResponse = 0x03,  /* PC -> robot: the PC's proof */
+  kWelcome = 0x04,   /* robot -> PC: first authenticated frame; the settings in force */
+  kCommand = 0x10,   /* PC -> robot */
+  kHeartbeat = 0x11, /* PC -> robot: keeps the watchdog quiet; echoed as a pong */
+  kSensor = 0x20,    /* robot -> PC, every 32 ms */
   kHealth = 0x21,
   kEvent = 0x22,
   kPong = 0x23,
@@ -68,8 +68,8 @@ bool direction_allows(int type, Direction direction);
 class MacFunction {
  public:
   virtual ~MacFunction() {}
-  virtual void hmac(const uint8_t* key, size_t key_size, const uint8_t* const* pieces, const size_t* sizes, int count,
-                    uint8_t out[32]) const = 0;
+  virtual void hmac(const uint8_t* key, size_t key_size, const uint8_t* const* pieces, const size_t* sizes,
+                    int count, uint8_t out[32]) const = 0;
 };
 
 /* The robot's own HMAC (sha256.hpp). */
@@ -90,11 +90,11 @@ struct FrameView {
 
 enum ParseResult {
   kParsed = 0,
-  kNeedMore,     /* a frame may still come: keep the bytes */
+  kNeedMore, /* a frame may still come: keep the bytes */
   kBadMagic,
   kBadVersion,
   kBadType,
-  kBadLength,    /* longer than the bound, or not what the type needs */
+  kBadLength, /* longer than the bound, or not what the type needs */
   kBadFlags,
   kBadCrc,
   kParseResultCount
@@ -120,7 +120,10 @@ class ReplayWindow {
  public:
   ReplayWindow() : highest_(0), seen_below_(0) {}
   bool accept(uint32_t sequence);
-  void reset() { highest_ = 0; seen_below_ = 0; }
+  void reset() {
+    highest_ = 0;
+    seen_below_ = 0;
+  }
   uint32_t highest() const { return highest_; }
 
  private:
@@ -154,8 +157,8 @@ struct Heartbeat {
   uint64_t pc_time_us;
 };
 struct Pong {
-  uint64_t pc_time_us; /* the heartbeat's, echoed */
-  uint32_t rejected;   /* frames the robot has rejected, all kinds */
+  uint64_t pc_time_us;   /* the heartbeat's, echoed */
+  uint32_t rejected;     /* frames the robot has rejected, all kinds */
   uint32_t roundtrip_us; /* the robot's last sensor-frame-to-command time; 0 if unknown */
 };
 struct Health {
@@ -165,7 +168,7 @@ struct Health {
 struct CameraChunk {
   uint32_t image_number, frame_number;
   int width, height;
-  uint32_t offset;   /* into the image's planes Y, Cr, Cb, back to back */
+  uint32_t offset; /* into the image's planes Y, Cr, Cb, back to back */
   const uint8_t* data;
   int size;
 };
@@ -201,8 +204,9 @@ bool decode_camera_chunk(const FrameView& view, CameraChunk* chunk); /* data poi
 
 /* robot proof = HMAC(psk, "klopfdog robot" || client nonce || server nonce); the PC's
  * uses "klopfdog pc"; session key = HMAC(psk, "klopfdog session" || ...). */
-void handshake_value(const char* label, const uint8_t* psk, int psk_size, const uint8_t client_nonce[kNonceBytes],
-                     const uint8_t server_nonce[kNonceBytes], const MacFunction& mac, uint8_t out[32]);
+void handshake_value(const char* label, const uint8_t* psk, int psk_size,
+                     const uint8_t client_nonce[kNonceBytes], const uint8_t server_nonce[kNonceBytes],
+                     const MacFunction& mac, uint8_t out[32]);
 extern const char* const kRobotProofLabel;
 extern const char* const kPcProofLabel;
 extern const char* const kSessionKeyLabel;

@@ -37,7 +37,8 @@ cv::Rect checked_region(const cv::Mat& bgr, std::optional<cv::Rect> hint) {
 }  // namespace
 
 BallColourRange calibrate_ball_colour(const cv::Mat& bgr, std::optional<cv::Rect> hint, int margin) {
-  if (bgr.empty() || bgr.type() != CV_8UC3) throw CalibrationError("the frame is not a BGR image (8-bit, 3 channels)");
+  if (bgr.empty() || bgr.type() != CV_8UC3)
+    throw CalibrationError("the frame is not a BGR image (8-bit, 3 channels)");
   const cv::Mat region(bgr, checked_region(bgr, hint));
   cv::Mat ycrcb, mask, labels, stats, centroids;
   cv::cvtColor(region, ycrcb, cv::COLOR_BGR2YCrCb);
@@ -46,7 +47,8 @@ BallColourRange calibrate_ball_colour(const cv::Mat& bgr, std::optional<cv::Rect
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   int best = 0;
   for (int label = 1; label < count; ++label)
-    if (best == 0 || stats.at<int>(label, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = label;
+    if (best == 0 || stats.at<int>(label, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA))
+      best = label;
   if (best == 0 || stats.at<int>(best, cv::CC_STAT_AREA) < kSearchRange.min_pixels)
     throw CalibrationError("no pink ball in the frame: show the ball to the camera and capture again");
 

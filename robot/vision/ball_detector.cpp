@@ -17,7 +17,9 @@ void BallDetector::reserve(cv::Size size) {
   labels_.create(size, CV_32SC1);
 }
 
-BallObservation BallDetector::detect(const cv::Mat& bgr) { return detect(bgr, cv::Rect(0, 0, bgr.cols, bgr.rows)); }
+BallObservation BallDetector::detect(const cv::Mat& bgr) {
+  return detect(bgr, cv::Rect(0, 0, bgr.cols, bgr.rows));
+}
 
 BallObservation BallDetector::detect(const cv::Mat& bgr, cv::Rect search) {
   CV_Assert(bgr.type() == CV_8UC3 && !bgr.empty());
@@ -45,8 +47,8 @@ int BallDetector::threshold_chroma(cv::Rect search) {
     unsigned char* out = mask_.ptr<unsigned char>(row);
     int in_row = 0;
     for (int column = first; column < end; ++column, pixel += 3) {
-      const bool inside = pixel[1] >= range_.cr_min && pixel[1] <= range_.cr_max && pixel[2] >= range_.cb_min &&
-                          pixel[2] <= range_.cb_max;
+      const bool inside = pixel[1] >= range_.cr_min && pixel[1] <= range_.cr_max &&
+                          pixel[2] >= range_.cb_min && pixel[2] <= range_.cb_max;
       out[column] = inside ? 255 : 0;
       in_row += inside;
     }
@@ -72,7 +74,8 @@ int BallDetector::threshold_chroma(cv::Rect search) {
 BallObservation BallDetector::largest_blob(cv::Size size) {
   // ROIs of the detector's own images: headers only, no pixels are copied or allocated.
   cv::Mat labels = labels_(colour_box_);
-  const int count = cv::connectedComponentsWithStats(mask_(colour_box_), labels, stats_, centroids_, 8, CV_32S);
+  const int count =
+      cv::connectedComponentsWithStats(mask_(colour_box_), labels, stats_, centroids_, 8, CV_32S);
   int best = 0;
   int best_area = 0;
   for (int label = 1; label < count; ++label) {
@@ -94,7 +97,8 @@ BallObservation BallDetector::largest_blob(cv::Size size) {
   return ball;
 }
 
-void ycrcb_planes_to_bgr(const cv::Mat& y, const cv::Mat& cr, const cv::Mat& cb, cv::Mat& bgr, cv::Mat& scratch) {
+void ycrcb_planes_to_bgr(const cv::Mat& y, const cv::Mat& cr, const cv::Mat& cb, cv::Mat& bgr,
+                         cv::Mat& scratch) {
   CV_Assert(y.type() == CV_8UC1 && cr.type() == CV_8UC1 && cb.type() == CV_8UC1);
   CV_Assert(y.size() == cr.size() && y.size() == cb.size());
   scratch.create(y.size(), CV_8UC3);

@@ -46,8 +46,10 @@ SimBody::SimBody(const SimBodyConfig& config) : config_(config) {}
 SimBody::~SimBody() = default;
 
 void SimBody::configure() {
-  if (health_ != hal::Health::kUnconfigured) throw std::logic_error("the simulated body is configured already");
-  if (config_.camera_fps < 1 || config_.camera_fps > 240) throw std::invalid_argument("camera_fps must be 1..240");
+  if (health_ != hal::Health::kUnconfigured)
+    throw std::logic_error("the simulated body is configured already");
+  if (config_.camera_fps < 1 || config_.camera_fps > 240)
+    throw std::invalid_argument("camera_fps must be 1..240");
   DogWorldConfig world_config = config_.world;
   world_config.initial_joints = first_pose(config_.initial_motion);
   parts_ = std::make_unique<Parts>(config_, world_config);
@@ -112,10 +114,14 @@ hal::Posture SimBody::posture() const noexcept {
   if (m.walking()) return hal::Posture::kWalking;
   if (!m.settled()) return hal::Posture::kMoving;
   switch (m.last_key_pose()) {
-    case motion::kPoseSit: return hal::Posture::kSitting;
-    case motion::kPoseLie: return hal::Posture::kLying;
-    case motion::kPoseStand: return hal::Posture::kStanding;
-    default: return hal::Posture::kMoving;
+    case motion::kPoseSit:
+      return hal::Posture::kSitting;
+    case motion::kPoseLie:
+      return hal::Posture::kLying;
+    case motion::kPoseStand:
+      return hal::Posture::kStanding;
+    default:
+      return hal::Posture::kMoving;
   }
 }
 
@@ -172,7 +178,8 @@ void SimBody::fill_scene() noexcept {
   scene.ball.radius = kBallRadius;
   scene.ball.visible = s.ball_visible;
   scene.boxes.clear();
-  for (std::size_t i = 0; i < parts_->world.wall_count() && scene.boxes.size() < scene.boxes.capacity(); ++i) {
+  for (std::size_t i = 0; i < parts_->world.wall_count() && scene.boxes.size() < scene.boxes.capacity();
+       ++i) {
     const ShapeBox wall = parts_->world.wall(i);
     SceneBox box;
     box.centre = scene_vector(wall.centre);
@@ -212,6 +219,8 @@ void SimBody::command(actions::Action action) noexcept {
   if (parts_) parts_->executor.command(action);
 }
 
-bool SimBody::poll_event(actions::ActionEvent& event) noexcept { return parts_ && parts_->executor.pop_event(&event); }
+bool SimBody::poll_event(actions::ActionEvent& event) noexcept {
+  return parts_ && parts_->executor.pop_event(&event);
+}
 
 }  // namespace klopfdog::sim

@@ -21,7 +21,8 @@ CameraScene third_person_scene(SimBody& body) {
   const GroundTruth truth = body.ground_truth();
   CameraScene scene;
   const Vec3& p = truth.torso.position;
-  const double hx = truth.torso.rotation[0], hy = truth.torso.rotation[3];  // the torso's heading in the world
+  const double hx = truth.torso.rotation[0],
+               hy = truth.torso.rotation[3];  // the torso's heading in the world
   constexpr double kBehind = 0.8, kLeft = 0.45, kHeight = 0.5;
   scene.camera.position = {p.x - kBehind * hx - kLeft * hy, p.y - kBehind * hy + kLeft * hx, kHeight};
   const double dx = p.x - scene.camera.position.x, dy = p.y - scene.camera.position.y, dz = p.z - kHeight;
@@ -33,7 +34,8 @@ CameraScene third_person_scene(SimBody& body) {
   const SceneColour dog{0.85f, 0.85f, 0.8f};
   scene.boxes.push_back(scene_box(world.torso_box(), dog));
   scene.boxes.push_back(scene_box(world.head_box(), dog));
-  for (std::size_t i = 0; i < world.wall_count(); ++i) scene.boxes.push_back(scene_box(world.wall(i), SceneBox{}.colour));
+  for (std::size_t i = 0; i < world.wall_count(); ++i)
+    scene.boxes.push_back(scene_box(world.wall(i), SceneBox{}.colour));
   return scene;
 }
 

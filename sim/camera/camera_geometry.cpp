@@ -6,7 +6,8 @@
 namespace klopfdog::sim {
 using namespace detail;
 
-std::optional<cv::Point2d> project_to_image(const CameraScene& scene, SceneVector world_point, cv::Size image) {
+std::optional<cv::Point2d> project_to_image(const CameraScene& scene, SceneVector world_point,
+                                            cv::Size image) {
   const SceneVector point = to_camera(scene.camera, camera_basis(scene.camera), world_point);
   if (point.z <= 0.0) return std::nullopt;
   const double ndc_x = point.x / point.z / half_width_tangent();
@@ -32,14 +33,17 @@ bool ball_may_be_visible(const CameraScene& scene, cv::Size image) {
   const SceneVector centre = to_camera(scene.camera, camera_basis(scene.camera), ball.centre);
   // The margin covers rasterisation (a few pixels at the ball's depth) and rounding:
   // a sphere this much outside every plane leaves no pixel of the image.
-  const double pixel_angle = std::max(half_width_tangent() * 2.0 / image.width, half_height_tangent() * 2.0 / image.height);
+  const double pixel_angle =
+      std::max(half_width_tangent() * 2.0 / image.width, half_height_tangent() * 2.0 / image.height);
   const double margin = 0.01 * ball.radius + 3.0 * pixel_angle * std::max(centre.z, 0.0) + 1e-4;
   const double reach = ball.radius + margin;
   if (centre.z < kNearClip - reach || centre.z > kFarClip + reach) return false;
   const double tx = half_width_tangent();
   const double ty = half_height_tangent();
-  return outside_side_plane(centre.x, centre.z, tx) < reach && outside_side_plane(-centre.x, centre.z, tx) < reach &&
-         outside_side_plane(centre.y, centre.z, ty) < reach && outside_side_plane(-centre.y, centre.z, ty) < reach;
+  return outside_side_plane(centre.x, centre.z, tx) < reach &&
+         outside_side_plane(-centre.x, centre.z, tx) < reach &&
+         outside_side_plane(centre.y, centre.z, ty) < reach &&
+         outside_side_plane(-centre.y, centre.z, ty) < reach;
 }
 
 namespace {

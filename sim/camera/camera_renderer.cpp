@@ -1,10 +1,10 @@
 // Fixed-function OpenGL on OSMesa: a lit, tessellated sphere, boxes and a checkered
 // floor. Geometry lives in display lists built once, so a frame is a handful of calls.
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
-#include <opencv2/imgproc.hpp>
 #include <cstdlib>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "camera_geometry.hpp"
@@ -16,8 +16,10 @@ namespace {
 
 constexpr int kSphereStacks = 12;
 constexpr int kSphereSlices = 18;
-constexpr double kFloorHalfSize = kFarClip * 0.7;  // the floor reaches the far clip in every direction the camera looks
-constexpr SceneColour kRoomBackground{0.72f, 0.71f, 0.69f};  // the room beyond the floor: walls, without chroma
+constexpr double kFloorHalfSize =
+    kFarClip * 0.7;  // the floor reaches the far clip in every direction the camera looks
+constexpr SceneColour kRoomBackground{0.72f, 0.71f,
+                                      0.69f};  // the room beyond the floor: walls, without chroma
 // Room light: a diffuse ceiling light slightly in front and to the side, and ambient
 // bounce light strong enough that the ball's underside keeps its colour.
 constexpr float kAmbient = 0.45f;
@@ -63,9 +65,9 @@ GLuint build_unit_sphere() {
 // The cube [-1, 1]^3, each face wound counter-clockwise seen from outside.
 GLuint build_unit_cube() {
   static const int kFaces[6][4][3] = {
-      {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}},     {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}},
-      {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}},     {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}, {-1, -1, 1}},
-      {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},     {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}}};
+      {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}}, {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}},
+      {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}}, {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}, {-1, -1, 1}},
+      {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}, {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}}};
   static const int kNormals[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   const GLuint list = glGenLists(1);
   glNewList(list, GL_COMPILE);
@@ -94,13 +96,15 @@ GLuint build_checker_texture() {
   return texture;
 }
 
-unsigned char to_byte(float value) { return static_cast<unsigned char>(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f); }
+unsigned char to_byte(float value) {
+  return static_cast<unsigned char>(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
 
 void set_projection() {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glFrustum(-kNearClip * half_width_tangent(), kNearClip * half_width_tangent(), -kNearClip * half_height_tangent(),
-            kNearClip * half_height_tangent(), kNearClip, kFarClip);
+  glFrustum(-kNearClip * half_width_tangent(), kNearClip * half_width_tangent(),
+            -kNearClip * half_height_tangent(), kNearClip * half_height_tangent(), kNearClip, kFarClip);
   glMatrixMode(GL_MODELVIEW);
 }
 
@@ -124,8 +128,8 @@ void load_view(const CameraPose& pose) {
   const SceneVector& u = basis.up;
   const SceneVector& f = basis.forward;
   const SceneVector& p = pose.position;
-  const GLdouble view[16] = {r.x, u.x, -f.x, 0.0, r.y, u.y, -f.y, 0.0, r.z, u.z, -f.z, 0.0,
-                             -dot(r, p), -dot(u, p), dot(f, p), 1.0};
+  const GLdouble view[16] = {r.x, u.x, -f.x, 0.0, r.y,        u.y,        -f.y,      0.0,
+                             r.z, u.z, -f.z, 0.0, -dot(r, p), -dot(u, p), dot(f, p), 1.0};
   glLoadMatrixd(view);
 }
 
@@ -135,7 +139,8 @@ void set_light(double level) {
   const GLfloat ambient_colour[4] = {ambient, ambient, ambient, 1.0f};
   const GLfloat diffuse_colour[4] = {diffuse, diffuse, diffuse, 1.0f};
   const SceneVector d = normalised(kLightDirection);
-  const GLfloat direction[4] = {static_cast<GLfloat>(d.x), static_cast<GLfloat>(d.y), static_cast<GLfloat>(d.z), 0.0f};
+  const GLfloat direction[4] = {static_cast<GLfloat>(d.x), static_cast<GLfloat>(d.y),
+                                static_cast<GLfloat>(d.z), 0.0f};
   glLightfv(GL_LIGHT0, GL_AMBIENT, ambient_colour);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse_colour);
   glLightfv(GL_LIGHT0, GL_POSITION, direction);  // after the view matrix: a direction in world coordinates
@@ -188,7 +193,8 @@ CameraRenderer::CameraRenderer(cv::Size size)
 CameraRenderer::~CameraRenderer() = default;
 
 void CameraRenderer::Gl::draw_floor(const SceneFloor& floor, const SceneVector& around) {
-  const bool colours_changed = floor.colour.r != floor_in_texture.colour.r || floor.colour.g != floor_in_texture.colour.g ||
+  const bool colours_changed = floor.colour.r != floor_in_texture.colour.r ||
+                               floor.colour.g != floor_in_texture.colour.g ||
                                floor.colour.b != floor_in_texture.colour.b ||
                                floor.second_colour.r != floor_in_texture.second_colour.r ||
                                floor.second_colour.g != floor_in_texture.second_colour.g ||
@@ -197,8 +203,9 @@ void CameraRenderer::Gl::draw_floor(const SceneFloor& floor, const SceneVector& 
   if (colours_changed) {  // the checker's two colours live in a 2 x 2 texture, updated only when they change
     const SceneColour& a = floor.colour;
     const SceneColour& b = floor.second_colour;
-    const unsigned char texels[12] = {to_byte(a.r), to_byte(a.g), to_byte(a.b), to_byte(b.r), to_byte(b.g), to_byte(b.b),
-                                      to_byte(b.r), to_byte(b.g), to_byte(b.b), to_byte(a.r), to_byte(a.g), to_byte(a.b)};
+    const unsigned char texels[12] = {to_byte(a.r), to_byte(a.g), to_byte(a.b), to_byte(b.r),
+                                      to_byte(b.g), to_byte(b.b), to_byte(b.r), to_byte(b.g),
+                                      to_byte(b.b), to_byte(a.r), to_byte(a.g), to_byte(a.b)};
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 2, 2, GL_RGB, GL_UNSIGNED_BYTE, texels);
     floor_in_texture = floor;
   }
@@ -223,8 +230,8 @@ void CameraRenderer::Gl::draw_floor(const SceneFloor& floor, const SceneVector& 
 
 void CameraRenderer::Gl::draw_box(const SceneBox& box) const {
   const auto& m = box.rotation;  // row-major; GL wants column-major
-  const GLdouble pose[16] = {m[0], m[3], m[6], 0.0, m[1], m[4], m[7], 0.0, m[2], m[5], m[8], 0.0,
-                             box.centre.x, box.centre.y, box.centre.z, 1.0};
+  const GLdouble pose[16] = {m[0], m[3], m[6], 0.0, m[1],         m[4],         m[7],         0.0,
+                             m[2], m[5], m[8], 0.0, box.centre.x, box.centre.y, box.centre.z, 1.0};
   glPushMatrix();
   glMultMatrixd(pose);
   glScaled(box.half_extents.x, box.half_extents.y, box.half_extents.z);

@@ -20,17 +20,28 @@ SceneVector scene_vector(const Vec3& v) { return {v.x, v.y, v.z}; }
 std::int32_t channel_value(const SensorFrame& s, SensorChannel channel) {
   const auto touch = [&](TouchSensor t) { return s.touch_raw[static_cast<std::size_t>(t)]; };
   switch (channel) {
-    case SensorChannel::kAccelForward: return micro(s.accelerometer_mps2.x);
-    case SensorChannel::kAccelLeft: return micro(s.accelerometer_mps2.y);
-    case SensorChannel::kAccelUp: return micro(s.accelerometer_mps2.z);
-    case SensorChannel::kChestIr: return micro(s.chest_ir_mm / 1000.0);
-    case SensorChannel::kHeadTouch: return touch(TouchSensor::kHead);
-    case SensorChannel::kBackFrontTouch: return touch(TouchSensor::kBackFront);
-    case SensorChannel::kBackMiddleTouch: return touch(TouchSensor::kBackMiddle);
-    case SensorChannel::kBackRearTouch: return touch(TouchSensor::kBackRear);
-    case SensorChannel::kChin: return touch(TouchSensor::kChin) > 0 ? 1 : 0;
-    case SensorChannel::kHeadNearIr: return micro(s.head_near_ir_mm / 1000.0);
-    case SensorChannel::kHeadFarIr: return micro(s.head_far_ir_mm / 1000.0);
+    case SensorChannel::kAccelForward:
+      return micro(s.accelerometer_mps2.x);
+    case SensorChannel::kAccelLeft:
+      return micro(s.accelerometer_mps2.y);
+    case SensorChannel::kAccelUp:
+      return micro(s.accelerometer_mps2.z);
+    case SensorChannel::kChestIr:
+      return micro(s.chest_ir_mm / 1000.0);
+    case SensorChannel::kHeadTouch:
+      return touch(TouchSensor::kHead);
+    case SensorChannel::kBackFrontTouch:
+      return touch(TouchSensor::kBackFront);
+    case SensorChannel::kBackMiddleTouch:
+      return touch(TouchSensor::kBackMiddle);
+    case SensorChannel::kBackRearTouch:
+      return touch(TouchSensor::kBackRear);
+    case SensorChannel::kChin:
+      return touch(TouchSensor::kChin) > 0 ? 1 : 0;
+    case SensorChannel::kHeadNearIr:
+      return micro(s.head_near_ir_mm / 1000.0);
+    case SensorChannel::kHeadFarIr:
+      return micro(s.head_far_ir_mm / 1000.0);
     case SensorChannel::kPawLeftFront:
     case SensorChannel::kPawRightFront:
     case SensorChannel::kPawLeftBack:
@@ -39,7 +50,8 @@ std::int32_t channel_value(const SensorFrame& s, SensorChannel channel) {
                                                     static_cast<int>(SensorChannel::kPawLeftFront))]
                  ? 1
                  : 0;
-    default: return 0;
+    default:
+      return 0;
   }
 }
 
@@ -65,7 +77,8 @@ void SimRobotComm::update(const OCommandVectorData* commands, const openr_host::
     if (commands != nullptr) {
       for (int c = 0; c < static_cast<int>(commands->vectorInfo.numData); ++c) {
         const openr_host::PrimitiveInfo* info = openr_host::primitive_info(commands->GetInfo(c)->primitiveID);
-        if (info == nullptr || info->kind != PrimitiveKind::kJoint || !power.joint_driven(info->index)) continue;
+        if (info == nullptr || info->kind != PrimitiveKind::kJoint || !power.joint_driven(info->index))
+          continue;
         const auto* values = reinterpret_cast<const OJointCommandValue2*>(commands->GetData(c)->value);
         targets_[static_cast<std::size_t>(info->index)] = values[k].value / 1e6;
       }

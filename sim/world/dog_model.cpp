@@ -55,7 +55,8 @@ dBodyID capsule_body(DogModel& dog, dWorldID world, Vec3 position, double radius
 
 dGeomID attach_geom(DogModel& dog, dGeomID geom, dBodyID body, Vec3 offset, GeomTag* tag) {
   dGeomSetBody(geom, body);
-  if (offset.x != 0.0 || offset.y != 0.0 || offset.z != 0.0) dGeomSetOffsetPosition(geom, offset.x, offset.y, offset.z);
+  if (offset.x != 0.0 || offset.y != 0.0 || offset.z != 0.0)
+    dGeomSetOffsetPosition(geom, offset.x, offset.y, offset.z);
   dGeomSetData(geom, tag);
   dog.geoms.push_back(geom);
   return geom;
@@ -81,29 +82,33 @@ void build_leg(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre,
   const double outward = front ? 1.0 : -1.0;  // rotor and knee: positive swings the paw outward
   const double side = left ? 1.0 : -1.0;
   const double lower_length = front ? ers7::kLowerLegFront : ers7::kLowerLegRear;
-  const Vec3 shoulder = add(torso_centre, {outward * ers7::kShoulderForward, side * ers7::kShoulderLateral,
-                                           -kShoulderBelowCentre});
+  const Vec3 shoulder = add(
+      torso_centre, {outward * ers7::kShoulderForward, side * ers7::kShoulderLateral, -kShoulderBelowCentre});
   const Vec3 knee = add(shoulder, {0, 0, -ers7::kUpperLeg});
   // Turning +y moves a hanging paw backward, so "outward" is -y for front legs.
   const Vec3 pitch_axis{0, -outward, 0};
 
   dBodyID hip = sphere_body(dog, world, shoulder, 0.015, kHipMass);
-  dBodyID upper = capsule_body(dog, world, add(shoulder, {0, 0, -ers7::kUpperLeg / 2}), 0.011, ers7::kUpperLeg,
-                               kUpperLegMass);
-  dBodyID lower = capsule_body(dog, world, add(knee, {0, 0, -lower_length / 2}), 0.01, lower_length, kLowerLegMass);
+  dBodyID upper = capsule_body(dog, world, add(shoulder, {0, 0, -ers7::kUpperLeg / 2}), 0.011,
+                               ers7::kUpperLeg, kUpperLegMass);
+  dBodyID lower =
+      capsule_body(dog, world, add(knee, {0, 0, -lower_length / 2}), 0.01, lower_length, kLowerLegMass);
   dog.leg_bodies[3 * leg] = hip;
   dog.leg_bodies[3 * leg + 1] = upper;
   dog.leg_bodies[3 * leg + 2] = lower;
 
   hinge(dog, world, ers7::leg_joint(leg, 0), hip, dog.torso, shoulder, pitch_axis, kLegServo);
-  hinge(dog, world, ers7::leg_joint(leg, 1), upper, hip, shoulder, {side, 0, 0}, kLegServo);  // +x lifts a left paw out
+  hinge(dog, world, ers7::leg_joint(leg, 1), upper, hip, shoulder, {side, 0, 0},
+        kLegServo);  // +x lifts a left paw out
   hinge(dog, world, ers7::leg_joint(leg, 2), lower, upper, knee, pitch_axis, kLegServo);
 
   attach_geom(dog, dCreateCapsule(space, 0.011, ers7::kUpperLeg - 0.022), upper, {}, &dog.part_tag);
   // The shin's capsule stops short of the paw, so only the paw sphere meets the floor in stride.
-  attach_geom(dog, dCreateCapsule(space, 0.009, lower_length / 2), lower, {0, 0, lower_length / 4}, &dog.part_tag);
+  attach_geom(dog, dCreateCapsule(space, 0.009, lower_length / 2), lower, {0, 0, lower_length / 4},
+              &dog.part_tag);
   dog.paw_tags[leg] = {GeomRole::kPaw, leg};
-  dog.paws[leg] = attach_geom(dog, dCreateSphere(space, kPawRadius), lower, {0, 0, -lower_length / 2}, &dog.paw_tags[leg]);
+  dog.paws[leg] = attach_geom(dog, dCreateSphere(space, kPawRadius), lower, {0, 0, -lower_length / 2},
+                              &dog.paw_tags[leg]);
 }
 
 void build_head(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre) {
@@ -120,17 +125,18 @@ void build_head(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre
   hinge(dog, world, ers7::kNeckNod, dog.head, pan, head_joint, {0, -1, 0}, kHeadServo);
   hinge(dog, world, ers7::kMouth, jaw, dog.head, add(head_joint, {0.01, 0, -0.025}), {0, -1, 0}, kSmallServo);
 
-  dog.head_geom = attach_geom(dog, dCreateBox(space, 2 * kHeadHalfExtents.x, 2 * kHeadHalfExtents.y,
-                                                2 * kHeadHalfExtents.z),
-                              dog.head, {}, &dog.part_tag);
+  dog.head_geom = attach_geom(
+      dog, dCreateBox(space, 2 * kHeadHalfExtents.x, 2 * kHeadHalfExtents.y, 2 * kHeadHalfExtents.z),
+      dog.head, {}, &dog.part_tag);
 }
 
 void build_tail(DogModel& dog, dWorldID world, Vec3 torso_centre) {
   const Vec3 tail_root = add(torso_centre, {-0.1, 0, 0.03});
   dBodyID base = sphere_body(dog, world, tail_root, 0.01, kTailBaseMass);
   dBodyID tail = box_body(dog, world, add(tail_root, {-0.035, 0, 0}), {0.035, 0.008, 0.008}, kTailMass);
-  hinge(dog, world, ers7::kTailTilt, base, dog.torso, tail_root, {0, 1, 0}, kSmallServo);  // positive lifts it
-  hinge(dog, world, ers7::kTailPan, tail, base, tail_root, {0, 0, -1}, kSmallServo);      // positive swings left
+  hinge(dog, world, ers7::kTailTilt, base, dog.torso, tail_root, {0, 1, 0},
+        kSmallServo);                                                                 // positive lifts it
+  hinge(dog, world, ers7::kTailPan, tail, base, tail_root, {0, 0, -1}, kSmallServo);  // positive swings left
 }
 
 }  // namespace
@@ -139,9 +145,9 @@ void build_dog(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre)
   dog.bodies.reserve(24);
   dog.geoms.reserve(16);
   dog.torso = box_body(dog, world, torso_centre, kTorsoHalfExtents, kTorsoMass);
-  dog.torso_geom = attach_geom(dog, dCreateBox(space, 2 * kTorsoHalfExtents.x, 2 * kTorsoHalfExtents.y,
-                                                 2 * kTorsoHalfExtents.z),
-                               dog.torso, {}, &dog.part_tag);
+  dog.torso_geom = attach_geom(
+      dog, dCreateBox(space, 2 * kTorsoHalfExtents.x, 2 * kTorsoHalfExtents.y, 2 * kTorsoHalfExtents.z),
+      dog.torso, {}, &dog.part_tag);
   for (int leg = 0; leg < ers7::kLegCount; ++leg) build_leg(dog, world, space, torso_centre, leg);
   build_head(dog, world, space, torso_centre);
   build_tail(dog, world, torso_centre);

@@ -64,7 +64,9 @@ std::uint64_t next_random(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-double clamp_mm(double metres, double low_mm, double high_mm) { return std::clamp(metres * 1000.0, low_mm, high_mm); }
+double clamp_mm(double metres, double low_mm, double high_mm) {
+  return std::clamp(metres * 1000.0, low_mm, high_mm);
+}
 
 }  // namespace
 
@@ -252,7 +254,8 @@ void DogWorld::Impl::collide_pair(dGeomID a, dGeomID b) {
   dContact touch[kMaxContactsPerPair];
   const int count = dCollide(a, b, kMaxContactsPerPair, &touch[0].geom, sizeof(dContact));
   if (count == 0) return;
-  const GeomTag* paw = tag_a->role == GeomRole::kPaw ? tag_a : (tag_b->role == GeomRole::kPaw ? tag_b : nullptr);
+  const GeomTag* paw =
+      tag_a->role == GeomRole::kPaw ? tag_a : (tag_b->role == GeomRole::kPaw ? tag_b : nullptr);
   if (paw != nullptr) paw_touching[paw->paw] = true;
   for (int i = 0; i < count; ++i) {
     dSurfaceParameters& surface = touch[i].surface;
@@ -324,7 +327,8 @@ void DogWorld::Impl::refresh_sensors() {
   frame.frame_number = frame_number;
   for (int j = 0; j < ers7::kJointCount; ++j) frame.joint_angles_rad[j] = dJointGetHingeAngle(dog.joints[j]);
   frame.paw_contact = paw_touching;
-  for (int leg = 0; leg < ers7::kLegCount; ++leg) frame.paw_positions[leg] = to_vec(dGeomGetPosition(dog.paws[leg]));
+  for (int leg = 0; leg < ers7::kLegCount; ++leg)
+    frame.paw_positions[leg] = to_vec(dGeomGetPosition(dog.paws[leg]));
 
   BodyState& torso = frame.torso;
   torso.position = to_vec(dBodyGetPosition(dog.torso));
@@ -335,7 +339,8 @@ void DogWorld::Impl::refresh_sensors() {
   torso.angular_velocity = to_vec(dBodyGetAngularVel(dog.torso));
 
   const Vec3& v = torso.linear_velocity;
-  const Vec3 specific_force{(v.x - velocity_at_frame_start.x) / kFrameS, (v.y - velocity_at_frame_start.y) / kFrameS,
+  const Vec3 specific_force{(v.x - velocity_at_frame_start.x) / kFrameS,
+                            (v.y - velocity_at_frame_start.y) / kFrameS,
                             (v.z - velocity_at_frame_start.z) / kFrameS + kGravity};
   dVector3 in_body;
   dBodyVectorFromWorld(dog.torso, specific_force.x, specific_force.y, specific_force.z, in_body);
@@ -402,7 +407,8 @@ double DogWorld::total_mass_kg() const {
 
 std::size_t DogWorld::add_wall(const WallBox& wall) {
   Impl& w = *impl_;
-  dGeomID box = dCreateBox(w.room_space, 2 * wall.half_extents.x, 2 * wall.half_extents.y, 2 * wall.half_extents.z);
+  dGeomID box =
+      dCreateBox(w.room_space, 2 * wall.half_extents.x, 2 * wall.half_extents.y, 2 * wall.half_extents.z);
   dGeomSetPosition(box, wall.centre.x, wall.centre.y, wall.centre.z);
   dMatrix3 rotation;
   dRFromAxisAndAngle(rotation, 0, 0, 1, wall.yaw_rad);
@@ -417,7 +423,8 @@ std::size_t DogWorld::wall_count() const { return impl_->walls.size(); }
 
 ShapeBox DogWorld::wall(std::size_t index) const {
   const dGeomID box = impl_->walls.at(index);
-  return {to_vec(dGeomGetPosition(box)), impl_->wall_specs[index].half_extents, to_rotation(dGeomGetRotation(box))};
+  return {to_vec(dGeomGetPosition(box)), impl_->wall_specs[index].half_extents,
+          to_rotation(dGeomGetRotation(box))};
 }
 
 ShapeBox DogWorld::torso_box() const {

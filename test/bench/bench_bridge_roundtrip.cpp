@@ -102,7 +102,9 @@ int sensor_frame_size() { return frame_at(0).getEncodedSize(); }
 void report(benchmark::State& state, std::vector<double>& round_trips_us) {
   if (round_trips_us.empty()) return;
   std::sort(round_trips_us.begin(), round_trips_us.end());
-  const auto at = [&](double q) { return round_trips_us[static_cast<std::size_t>(q * static_cast<double>(round_trips_us.size() - 1))]; };
+  const auto at = [&](double q) {
+    return round_trips_us[static_cast<std::size_t>(q * static_cast<double>(round_trips_us.size() - 1))];
+  };
   state.counters["median_us"] = at(0.5);
   state.counters["p99_us"] = at(0.99);
   state.counters["bytes"] = sensor_frame_size();
@@ -135,7 +137,8 @@ void BM_RawLcmPingPong(benchmark::State& state) {
     lcm_publish(transport.lcm(), "PING", payload.data(), static_cast<unsigned>(payload.size()));
     return wait_for(transport, [&] { return received == sent; });
   };
-  for (int i = 0; i < 50 && !ping(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));  // echo up
+  for (int i = 0; i < 50 && !ping(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // echo up
   std::vector<double> round_trips_us;
   for (auto _ : state) {
     const auto start = Clock::now();
@@ -159,16 +162,17 @@ long peak_rss_kb(pid_t pid) {
 }
 
 void BM_BrainRoundTrip(benchmark::State& state) {
-  Process brain({own_directory() + "/klopfdog-brain", "--config", std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml",
-                 "--lcm-url", kBrainUrl});
+  Process brain({own_directory() + "/klopfdog-brain", "--config",
+                 std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml", "--lcm-url", kBrainUrl});
   bridge::Transport transport(kBrainUrl);
   bridge::Publisher publisher(transport);
   const bridge::Channels channels;
   std::int64_t answered = -1;
-  bridge::Inbox<lcmt_action_command> commands(&transport, channels.action_command,
-                                              [&](const lcmt_action_command& m) { answered = m.frame_number; });
+  bridge::Inbox<lcmt_action_command> commands(
+      &transport, channels.action_command, [&](const lcmt_action_command& m) { answered = m.frame_number; });
   bool brain_up = false;
-  bridge::Inbox<lcmt_heartbeat> heartbeats(&transport, channels.brain_heartbeat, [&](const lcmt_heartbeat&) { brain_up = true; });
+  bridge::Inbox<lcmt_heartbeat> heartbeats(&transport, channels.brain_heartbeat,
+                                           [&](const lcmt_heartbeat&) { brain_up = true; });
   if (!wait_for(transport, [&] { return brain_up; })) {
     state.SkipWithError("klopfdog brain did not start");
     return;
@@ -212,8 +216,8 @@ long resident_kb(pid_t pid) {
 
 int soak(double seconds) {
   const std::string url = "udpm://239.255.76.67:7793?ttl=0";
-  Process brain({own_directory() + "/klopfdog-brain", "--config", std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml",
-                 "--lcm-url", url});
+  Process brain({own_directory() + "/klopfdog-brain", "--config",
+                 std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml", "--lcm-url", url});
   bridge::Transport transport(url);
   bridge::Publisher publisher(transport);
   const bridge::Channels channels;
@@ -244,7 +248,8 @@ int soak(double seconds) {
   // Start-up settles within the first minutes (pages touched once); growth over the
   // second half of the run is what a leak looks like.
   const std::size_t half = brain_kb.size() / 2;
-  const bool grew = brain_kb.size() >= 2 && (brain_kb.back() > brain_kb[half] || body_kb.back() > body_kb[half]);
+  const bool grew =
+      brain_kb.size() >= 2 && (brain_kb.back() > brain_kb[half] || body_kb.back() > body_kb[half]);
   std::printf("brain peak %.1f MB; %s\n", static_cast<double>(peak_rss_kb(brain.pid())) / 1024.0,
               brain_kb.size() < 2 ? "too short to judge growth (run at least 2 minutes)"
               : grew              ? "anonymous resident memory GREW over the second half"

@@ -24,7 +24,8 @@ void walk(benchmark::State& state, Camera camera) {
   for (auto _ : state) {
     body.command(actions::kForward);
     body.read_frame(frame);
-    if (camera == Camera::kBallInView) body.trainer().show_ball_in_front(0.4, 0.0, 0.2);  // the trainer walks along
+    if (camera == Camera::kBallInView)
+      body.trainer().show_ball_in_front(0.4, 0.0, 0.2);  // the trainer walks along
   }
   const double simulated = body.ground_truth().time_s - start_s;
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);

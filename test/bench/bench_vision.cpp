@@ -46,7 +46,11 @@ void BM_SkipTest(benchmark::State& state) {
 
 BENCHMARK(BM_Render)->Unit(benchmark::kMicrosecond);
 // Arguments: width, height, ball in the frame (1) or not (0).
-BENCHMARK(BM_Detect)->Args({208, 160, 1})->Args({208, 160, 0})->Args({104, 80, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Detect)
+    ->Args({208, 160, 1})
+    ->Args({208, 160, 0})
+    ->Args({104, 80, 1})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RenderAndDetect)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkipTest);
 BENCHMARK_MAIN();

@@ -87,7 +87,8 @@ class Trainer {
 constexpr std::int8_t kSitting = static_cast<std::int8_t>(hal::Posture::kSitting);
 
 test::Child start_brain(const std::string& url) {
-  return test::Child({test::brain_binary(), "--config", test::config_path("natural-training.yaml"), "--lcm-url", url});
+  return test::Child(
+      {test::brain_binary(), "--config", test::config_path("natural-training.yaml"), "--lcm-url", url});
 }
 test::Child start_body(const std::string& url, const char* pace = "lockstep") {
   return test::Child({body_binary(), "--backend", "sim", "--pace", pace, "--no-camera", "--lcm-url", url});
@@ -111,7 +112,8 @@ TEST(BodyBrain, ATrainerConditionsTheDogOverLcmAndTheButtonAloneWorks) {
   person.wait_body_s(1.0);
 
   // back_middle with the chin (sit), three times.
-  for (int i = 0; i < 3; ++i) person.pair("back_middle", [&](bool on) { on ? person.press("chin") : person.release("chin"); });
+  for (int i = 0; i < 3; ++i)
+    person.pair("back_middle", [&](bool on) { on ? person.press("chin") : person.release("chin"); });
   // back_rear with a hand at the chest (backward), three times; this also stands the dog up.
   for (int i = 0; i < 3; ++i) person.pair("back_rear", [&](bool on) { person.hand_at_chest(on); });
   ASSERT_NE(person.posture(), kSitting);
@@ -141,14 +143,18 @@ TEST(BodyBrain, TheBodyStopsTheDogWhenTheBrainFallsSilent) {
   brain.signal(SIGKILL);
   brain.wait();
   const auto killed = std::chrono::steady_clock::now();
-  ASSERT_TRUE(person.wait_for([&] {
-    return person.body_heartbeat() && person.body_heartbeat()->watchdog == lcmt_heartbeat::WATCHDOG_TRIPPED;
-  }, 3s));
+  ASSERT_TRUE(person.wait_for(
+      [&] {
+        return person.body_heartbeat() &&
+               person.body_heartbeat()->watchdog == lcmt_heartbeat::WATCHDOG_TRIPPED;
+      },
+      3s));
   const auto tripped_after = std::chrono::steady_clock::now() - killed;
   EXPECT_LT(tripped_after, 900ms) << "500 ms of silence, then the next frame";
   EXPECT_TRUE(person.wait_for([&] { return person.action() == actions::kStop; }, 2s));
   EXPECT_TRUE(person.wait_body_s(2.0));
-  EXPECT_NE(person.frame()->posture, static_cast<std::int8_t>(hal::Posture::kWalking)) << "the dog stands still";
+  EXPECT_NE(person.frame()->posture, static_cast<std::int8_t>(hal::Posture::kWalking))
+      << "the dog stands still";
 }
 
 TEST(BodyBrain, TheBrainKeepsWhatItLearnedWhenTheBodyRestarts) {
@@ -158,7 +164,8 @@ TEST(BodyBrain, TheBrainKeepsWhatItLearnedWhenTheBodyRestarts) {
   {
     auto body = start_body(url);
     ASSERT_TRUE(person.wait_body_s(1.0));
-    for (int i = 0; i < 3; ++i) person.pair("back_middle", [&](bool on) { on ? person.press("chin") : person.release("chin"); });
+    for (int i = 0; i < 3; ++i)
+      person.pair("back_middle", [&](bool on) { on ? person.press("chin") : person.release("chin"); });
     body.signal(SIGTERM);
     EXPECT_EQ(body.wait(), 0);
   }
@@ -192,24 +199,30 @@ TEST(BodyBrain, TheBodySurvivesMalformedMessagesOnEveryChannelItHears) {
   long sent = 0;
   for (const auto& channel : {channels.action_command, channels.brain_heartbeat, channels.trainer_command}) {
     for (int i = 0; i < 5; ++i) {
-      lcm_publish(sender.lcm(), channel.c_str(), noise.data(), static_cast<unsigned>(noise.size()));  // wrong type
-      lcm_publish(sender.lcm(), channel.c_str(), valid.data(), static_cast<unsigned>(valid.size() / 2));  // truncated
-      lcm_publish(sender.lcm(), channel.c_str(), huge.data(), static_cast<unsigned>(huge.size()));  // oversized
+      lcm_publish(sender.lcm(), channel.c_str(), noise.data(),
+                  static_cast<unsigned>(noise.size()));  // wrong type
+      lcm_publish(sender.lcm(), channel.c_str(), valid.data(),
+                  static_cast<unsigned>(valid.size() / 2));  // truncated
+      lcm_publish(sender.lcm(), channel.c_str(), huge.data(),
+                  static_cast<unsigned>(huge.size()));  // oversized
       sent += 3;
       std::this_thread::sleep_for(5ms);  // a burst would overflow the socket's buffer: UDP loss, not ours
     }
   }
-  lcm_publish(sender.lcm(), channels.action_command.c_str(), valid.data(), static_cast<unsigned>(valid.size()));
+  lcm_publish(sender.lcm(), channels.action_command.c_str(), valid.data(),
+              static_cast<unsigned>(valid.size()));
   ++sent;
-  ASSERT_TRUE(person.wait_for([&] {
-    const auto& h = person.body_heartbeat();
-    return h && h->dropped_malformed + h->dropped_invalid >= sent;
-  }, 10s)) << "the body's heartbeat counts every dropped message: " << person.body_heartbeat()->dropped_malformed
-           << " malformed, " << person.body_heartbeat()->dropped_invalid << " invalid, sent " << sent;
+  ASSERT_TRUE(person.wait_for(
+      [&] {
+        const auto& h = person.body_heartbeat();
+        return h && h->dropped_malformed + h->dropped_invalid >= sent;
+      },
+      10s))
+      << "the body's heartbeat counts every dropped message: " << person.body_heartbeat()->dropped_malformed
+      << " malformed, " << person.body_heartbeat()->dropped_invalid << " invalid, sent " << sent;
   EXPECT_GE(person.body_heartbeat()->dropped_invalid, 1);
   EXPECT_TRUE(body.running());
   person.press("back_front");  // a valid trainer command still works
-  EXPECT_TRUE(person.wait_for([&] {
-    return person.frame() && person.frame()->samples[3].back_front_touch > 0;
-  }, 5s));
+  EXPECT_TRUE(
+      person.wait_for([&] { return person.frame() && person.frame()->samples[3].back_front_touch > 0; }, 5s));
 }

@@ -30,12 +30,14 @@ namespace klopfdog::test {
 inline std::string test_url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 
 inline std::filesystem::path temp_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("klopfdog-bridge-" + name + "-" + std::to_string(::getpid()));
+  auto dir =
+      std::filesystem::temp_directory_path() / ("klopfdog-bridge-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
 
-inline lcmt_sensor_frame make_frame(std::int64_t utime, std::int64_t frame_number, const hal::Stimuli& stimuli = {}) {
+inline lcmt_sensor_frame make_frame(std::int64_t utime, std::int64_t frame_number,
+                                    const hal::Stimuli& stimuli = {}) {
   lcmt_sensor_frame frame;
   bridge::prepare(frame);
   frame.utime = utime;
@@ -119,10 +121,14 @@ class ScriptedBody {
       : channels_(dog),
         transport_(url),
         publisher_(transport_),
-        heartbeats_(&transport_, channels_.brain_heartbeat, [this](const lcmt_heartbeat& m) { heartbeat_ = m; }),
-        commands_(&transport_, channels_.action_command, [this](const lcmt_action_command& m) { commands.push_back(m); }),
-        states_(&transport_, channels_.brain_state, [this](const lcmt_brain_state& m) { states.push_back(m); }),
-        events_(&transport_, channels_.stimulus_event, [this](const lcmt_stimulus_event& m) { events.push_back(m); }) {}
+        heartbeats_(&transport_, channels_.brain_heartbeat,
+                    [this](const lcmt_heartbeat& m) { heartbeat_ = m; }),
+        commands_(&transport_, channels_.action_command,
+                  [this](const lcmt_action_command& m) { commands.push_back(m); }),
+        states_(&transport_, channels_.brain_state,
+                [this](const lcmt_brain_state& m) { states.push_back(m); }),
+        events_(&transport_, channels_.stimulus_event,
+                [this](const lcmt_stimulus_event& m) { events.push_back(m); }) {}
 
   // Waits until the brain has said anything at all (it is subscribed by then).
   bool wait_for_brain(std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
@@ -165,7 +171,8 @@ class ScriptedBody {
 
  private:
   bool acked(const lcmt_sensor_frame& frame) const {
-    return heartbeat_ && heartbeat_->last_frame_number == frame.frame_number && heartbeat_->utime == frame.utime;
+    return heartbeat_ && heartbeat_->last_frame_number == frame.frame_number &&
+           heartbeat_->utime == frame.utime;
   }
 
   bridge::Channels channels_;
@@ -194,7 +201,8 @@ class Session {
   };
   void add(double seconds, const std::vector<Hold>& holds) {
     const std::int64_t start = utime_;
-    for (; utime_ < start + static_cast<std::int64_t>(seconds * 1e6); utime_ += kFrameUs, frame_number_ += 4) {
+    for (; utime_ < start + static_cast<std::int64_t>(seconds * 1e6);
+         utime_ += kFrameUs, frame_number_ += 4) {
       hal::Stimuli stimuli{};
       const double t = static_cast<double>(utime_ - start) / 1e6;
       for (const auto& h : holds) {

@@ -20,7 +20,8 @@ using test::Session;
 const char* const kConfig = "natural-training.yaml";  // back_front is the CS; chin the US of sit
 
 Child start_brain(const std::string& url, std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{test::brain_binary(), "--config", test::config_path(kConfig), "--lcm-url", url};
+  std::vector<std::string> args{test::brain_binary(), "--config", test::config_path(kConfig), "--lcm-url",
+                                url};
   args.insert(args.end(), extra.begin(), extra.end());
   return Child(args);
 }
@@ -31,10 +32,12 @@ void run(ScriptedBody& body, const std::vector<lcmt_sensor_frame>& frames) {
 }
 
 // The actions (other than none) the brain commanded for frames in [from_utime, until_utime).
-std::vector<std::string> actions_between(const ScriptedBody& body, std::int64_t from_utime, std::int64_t until_utime) {
+std::vector<std::string> actions_between(const ScriptedBody& body, std::int64_t from_utime,
+                                         std::int64_t until_utime) {
   std::vector<std::string> names;
   for (const auto& c : body.commands) {
-    if (c.utime >= from_utime && c.utime < until_utime && c.action_name != "none") names.push_back(c.action_name);
+    if (c.utime >= from_utime && c.utime < until_utime && c.action_name != "none")
+      names.push_back(c.action_name);
   }
   return names;
 }
@@ -91,14 +94,19 @@ TEST(BrainProcess, GarbageOnItsChannelIsCountedDroppedAndSurvived) {
   bad_names.stimulus_names[0] = "tail";
   auto bad_posture = good;
   bad_posture.posture = 42;
-  for (const auto* frame : {&nan_frame, &new_schema, &bad_names, &bad_posture}) body.publish_on_sensor_channel(*frame);
+  for (const auto* frame : {&nan_frame, &new_schema, &bad_names, &bad_posture})
+    body.publish_on_sensor_channel(*frame);
   const int invalid = 4;
 
   ASSERT_TRUE(body.step(good)) << "the brain stopped answering valid frames";
   ASSERT_TRUE(body.wait_until(
-      [&] { return body.heartbeat()->dropped_malformed == malformed && body.heartbeat()->dropped_invalid == invalid; },
+      [&] {
+        return body.heartbeat()->dropped_malformed == malformed &&
+               body.heartbeat()->dropped_invalid == invalid;
+      },
       2s))
-      << "malformed " << body.heartbeat()->dropped_malformed << ", invalid " << body.heartbeat()->dropped_invalid;
+      << "malformed " << body.heartbeat()->dropped_malformed << ", invalid "
+      << body.heartbeat()->dropped_invalid;
   EXPECT_EQ(body.heartbeat()->messages_received, 2 + malformed + invalid);
   EXPECT_EQ(body.heartbeat()->last_frame_number, 4);
   ASSERT_TRUE(body.step(test::make_frame(96000, 12)));
@@ -115,7 +123,8 @@ TEST(BrainProcess, ConditionsAndKeepsItsWeightsWhenTheBodyRestarts) {
   auto session = conditioning_session();
   ASSERT_NO_FATAL_FAILURE(run(body, session.frames));
   const auto probe_from = session.frames.end()[-94].utime;
-  EXPECT_TRUE(only(actions_between(body, probe_from, INT64_MAX), "sit")) << "the button alone does not make the dog sit";
+  EXPECT_TRUE(only(actions_between(body, probe_from, INT64_MAX), "sit"))
+      << "the button alone does not make the dog sit";
   // Exactly one brain state and one command per step, numbered without gaps.
   ASSERT_EQ(body.states.size(), body.commands.size());
   for (std::size_t i = 0; i < body.states.size(); ++i) {
@@ -210,7 +219,8 @@ TEST(BrainProcess, BodyLinkRunsInLockstepAndNoticesASilentBrain) {
   EXPECT_EQ(trainer_commands, 1);
   EXPECT_EQ(link.counters().invalid, 1);
   EXPECT_EQ(link.counters().malformed(), 1);
-  EXPECT_TRUE(link.publish_heartbeat(frame.utime, lcmt_heartbeat::STATE_RUNNING, lcmt_heartbeat::WATCHDOG_OK, ""));
+  EXPECT_TRUE(
+      link.publish_heartbeat(frame.utime, lcmt_heartbeat::STATE_RUNNING, lcmt_heartbeat::WATCHDOG_OK, ""));
 
   EXPECT_FALSE(link.brain_silent());
   brain.signal(SIGKILL);
@@ -252,7 +262,8 @@ TEST(BrainProcess, SavesWeightsAtExitAndStartsFromThem) {
 TEST(BrainProcess, RefusesABadConfigOrWeightsFileWithExitTwo) {
   const auto dir = test::temp_dir("bad");
   const auto config = (dir / "bad.yaml").string();
-  std::ofstream(config) << "model: klopf1988\ninputs: [back_front, tail]\nneurons:\n  - {action: sit, us: back_front}\n";
+  std::ofstream(config)
+      << "model: klopf1988\ninputs: [back_front, tail]\nneurons:\n  - {action: sit, us: back_front}\n";
   std::string output;
   EXPECT_EQ(test::run_command(test::brain_binary() + " --config " + config, &output), 2);
   EXPECT_NE(output.find(config + ":2"), std::string::npos) << output;
@@ -260,11 +271,14 @@ TEST(BrainProcess, RefusesABadConfigOrWeightsFileWithExitTwo) {
 
   const auto weights = (dir / "bad.weights").string();
   std::ofstream(weights) << "klopfdog-weights 1\nmodel klopf1988\ngarbage\n";
-  EXPECT_EQ(test::run_command(test::brain_binary() + " --config " + test::config_path(kConfig) + " --weights " + weights,
-                              &output),
+  EXPECT_EQ(test::run_command(
+                test::brain_binary() + " --config " + test::config_path(kConfig) + " --weights " + weights,
+                &output),
             2);
   EXPECT_NE(output.find(weights), std::string::npos) << output;
-  EXPECT_EQ(test::run_command(test::brain_binary() + " --config " + test::config_path(kConfig) + " --dog 'a b'", &output), 2);
+  EXPECT_EQ(test::run_command(
+                test::brain_binary() + " --config " + test::config_path(kConfig) + " --dog 'a b'", &output),
+            2);
   std::filesystem::remove_all(dir);
 }
 
@@ -304,7 +318,8 @@ TEST(BrainProcess, ReplayOfARecordedSessionIsExact) {
   EXPECT_EQ(logger.wait(), 0);
 
   std::string output;
-  const auto replay = test::brain_binary() + " --config " + test::config_path(kConfig) + " --dog rex --replay " + log;
+  const auto replay =
+      test::brain_binary() + " --config " + test::config_path(kConfig) + " --dog rex --replay " + log;
   const auto frames_sent = std::to_string(session.frames.size() + 2);  // + the junk and the last frame
   EXPECT_EQ(test::run_command(replay + " --check", &output), 0)
       << output << "(" << frames_sent << " sensor-channel messages were sent and " << body.states.size()
@@ -315,8 +330,9 @@ TEST(BrainProcess, ReplayOfARecordedSessionIsExact) {
   EXPECT_EQ(output.rfind("step,m:forward", 0), 0u) << output.substr(0, 200);
 
   // A different brain (another config) cannot reproduce it: the check is real.
-  EXPECT_EQ(test::run_command(test::brain_binary() + " --config " + test::config_path("natural-training-paper.yaml") +
-                                  " --dog rex --replay " + log + " --check",
+  EXPECT_EQ(test::run_command(test::brain_binary() + " --config " +
+                                  test::config_path("natural-training-paper.yaml") + " --dog rex --replay " +
+                                  log + " --check",
                               &output),
             1)
       << output;

@@ -186,13 +186,14 @@ TEST(BridgeMessages, ValidationRefusesBadValues) {
 TEST(BridgeMessages, InboxCountsAndDropsEveryKindOfBadMessage) {
   int delivered = 0;
   int dropped = 0;
-  Inbox<lcmt_sensor_frame> inbox(nullptr, "SENSOR_FRAME", [&](const lcmt_sensor_frame&) { ++delivered; },
-                                 [&](const char*) { ++dropped; });
+  Inbox<lcmt_sensor_frame> inbox(
+      nullptr, "SENSOR_FRAME", [&](const lcmt_sensor_frame&) { ++delivered; },
+      [&](const char*) { ++dropped; });
   const auto good = encoded(test::make_frame(0, 0));
   EXPECT_TRUE(inbox.accept(good.data(), good.size()));
 
   EXPECT_FALSE(inbox.accept(good.data(), good.size() / 2));  // truncated
-  EXPECT_FALSE(inbox.accept(good.data(), 3));                 // too short for a fingerprint
+  EXPECT_FALSE(inbox.accept(good.data(), 3));                // too short for a fingerprint
   auto longer = good;
   longer.resize(good.size() + 10, 0);
   EXPECT_FALSE(inbox.accept(longer.data(), longer.size()));  // bytes left over
@@ -240,8 +241,9 @@ TEST(BridgeChannels, DogPrefixesEveryChannel) {
   EXPECT_EQ(plain.sensor_frame, "SENSOR_FRAME");
   EXPECT_EQ(plain.brain_heartbeat, "BRAIN_HEARTBEAT");
   const bridge::Channels rex("rex");
-  for (const auto* name : {&rex.sensor_frame, &rex.action_command, &rex.action_event, &rex.stimulus_event,
-                           &rex.brain_state, &rex.trainer_command, &rex.brain_heartbeat, &rex.body_heartbeat}) {
+  for (const auto* name :
+       {&rex.sensor_frame, &rex.action_command, &rex.action_event, &rex.stimulus_event, &rex.brain_state,
+        &rex.trainer_command, &rex.brain_heartbeat, &rex.body_heartbeat}) {
     EXPECT_EQ(name->rfind("rex/", 0), 0u) << *name;
   }
   EXPECT_THROW(bridge::Channels("two words"), std::invalid_argument);

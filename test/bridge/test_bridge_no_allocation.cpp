@@ -36,9 +36,18 @@ std::vector<std::vector<std::uint8_t>> scripted_frames(int count) {
 class CountingSink final : public bridge::BrainSink {
  public:
   explicit CountingSink(bridge::Publisher& publisher) : publisher_(publisher) {}
-  void stimulus_event(const lcmt_stimulus_event& m) noexcept override { sizes_ += publisher_.encode(m); ++events; }
-  void brain_state(const lcmt_brain_state& m) noexcept override { sizes_ += publisher_.encode(m); ++states; }
-  void action_command(const lcmt_action_command& m) noexcept override { sizes_ += publisher_.encode(m); ++commands; }
+  void stimulus_event(const lcmt_stimulus_event& m) noexcept override {
+    sizes_ += publisher_.encode(m);
+    ++events;
+  }
+  void brain_state(const lcmt_brain_state& m) noexcept override {
+    sizes_ += publisher_.encode(m);
+    ++states;
+  }
+  void action_command(const lcmt_action_command& m) noexcept override {
+    sizes_ += publisher_.encode(m);
+    ++commands;
+  }
   long long events = 0, states = 0, commands = 0;
 
  private:
@@ -52,9 +61,11 @@ TEST(BridgeNoAllocation, DecodeStepEncodeAllocatesNothing) {
   bridge::Publisher publisher(transport);
   CountingSink sink(publisher);
   bridge::BrainNode brain(config, sink);
-  bridge::Inbox<lcmt_sensor_frame> inbox(nullptr, "SENSOR_FRAME", [&](const lcmt_sensor_frame& f) { brain.on_frame(f); });
+  bridge::Inbox<lcmt_sensor_frame> inbox(nullptr, "SENSOR_FRAME",
+                                         [&](const lcmt_sensor_frame& f) { brain.on_frame(f); });
   const auto frames = scripted_frames(3000);
-  for (int i = 0; i < 300; ++i) inbox.accept(frames[static_cast<std::size_t>(i)].data(), frames[static_cast<std::size_t>(i)].size());
+  for (int i = 0; i < 300; ++i)
+    inbox.accept(frames[static_cast<std::size_t>(i)].data(), frames[static_cast<std::size_t>(i)].size());
 
   AllocationScope scope;
   for (std::size_t i = 300; i < frames.size(); ++i) {
@@ -76,7 +87,8 @@ TEST(BridgeNoAllocation, StudyBrainSwapsAllocateNothing) {
   bridge::Publisher publisher(transport);
   CountingSink sink(publisher);
   bridge::StudyBrain brain(sets, sink);
-  bridge::Inbox<lcmt_sensor_frame> frames_in(nullptr, "SENSOR_FRAME", [&](const lcmt_sensor_frame& f) { brain.on_frame(f); });
+  bridge::Inbox<lcmt_sensor_frame> frames_in(nullptr, "SENSOR_FRAME",
+                                             [&](const lcmt_sensor_frame& f) { brain.on_frame(f); });
   long long accepted = 0;
   bridge::Inbox<lcmt_brain_select> selects_in(nullptr, "BRAIN_SELECT", [&](const lcmt_brain_select& r) {
     const auto& answer = brain.select(r);
@@ -87,7 +99,8 @@ TEST(BridgeNoAllocation, StudyBrainSwapsAllocateNothing) {
   std::vector<std::vector<std::uint8_t>> selects;
   for (const auto& set : sets.sets) {
     std::vector<std::pair<std::int8_t, std::string>> variants{{lcmt_brain_select::PHASE_TRAINING, ""}};
-    for (const auto& neuron : set.finding.neurons) variants.emplace_back(lcmt_brain_select::PHASE_FINDING_US, neuron.action);
+    for (const auto& neuron : set.finding.neurons)
+      variants.emplace_back(lcmt_brain_select::PHASE_FINDING_US, neuron.action);
     for (const auto& [phase, action] : variants) {
       lcmt_brain_select select;
       bridge::prepare(select);
@@ -132,7 +145,8 @@ TEST(BridgeNoAllocation, LivePathOverLcmAllocatesNothing) {
   std::optional<bridge::Inbox<lcmt_sensor_frame>> frames_in;
   frames_in.emplace(&brain_transport, channels.sensor_frame, [&](const lcmt_sensor_frame& f) {
     brain.on_frame(f);
-    brain_publisher.publish(channels.brain_heartbeat, brain.heartbeat(frames_in->counters(), lcmt_heartbeat::STATE_RUNNING, ""));
+    brain_publisher.publish(channels.brain_heartbeat,
+                            brain.heartbeat(frames_in->counters(), lcmt_heartbeat::STATE_RUNNING, ""));
   });
 
   bridge::Transport body_transport(url);
@@ -181,7 +195,8 @@ TEST(BridgeNoAllocation, BodyLinkLockstepAllocatesNothing) {
   std::optional<bridge::Inbox<lcmt_sensor_frame>> frames_in;
   frames_in.emplace(&brain_transport, channels.sensor_frame, [&](const lcmt_sensor_frame& f) {
     brain.on_frame(f);
-    brain_publisher.publish(channels.brain_heartbeat, brain.heartbeat(frames_in->counters(), lcmt_heartbeat::STATE_RUNNING, ""));
+    brain_publisher.publish(channels.brain_heartbeat,
+                            brain.heartbeat(frames_in->counters(), lcmt_heartbeat::STATE_RUNNING, ""));
   });
   bridge::Transport body_transport(url);
   long long commands = 0;

@@ -19,7 +19,8 @@ class LastStateSink final : public bridge::BrainSink {
   lcmt_action_command command;
 };
 
-lcmt_brain_select request(std::int64_t id, const std::string& set, std::int8_t phase, const std::string& action = "") {
+lcmt_brain_select request(std::int64_t id, const std::string& set, std::int8_t phase,
+                          const std::string& action = "") {
   lcmt_brain_select select;
   bridge::prepare(select);
   select.request = id;
@@ -34,7 +35,8 @@ constexpr auto kFinding = lcmt_brain_select::PHASE_FINDING_US;
 
 class StudyBrainTest : public ::testing::Test {
  protected:
-  StudyBrainTest() : sets_(core::load_study_sets(test::config_path("study-sets.yaml"))), brain_(sets_, sink_) {}
+  StudyBrainTest()
+      : sets_(core::load_study_sets(test::config_path("study-sets.yaml"))), brain_(sets_, sink_) {}
 
   // `seconds` of frames every 32 ms, the given stimuli held.
   void feed(double seconds, std::initializer_list<const char*> held = {}) {
@@ -101,7 +103,8 @@ TEST_F(StudyBrainTest, AFindingTrialRunsOneBehaviourAloneAndTrainingStartsAfresh
   ASSERT_TRUE(brain_.select(request(8, "natural", kTraining)).accepted);
   const core::Network fresh(sets_.sets[0].training);
   const auto& config = sets_.sets[0].training;
-  EXPECT_EQ(back_middle_to_sit(), fresh.net_weight(config.neuron_index("sit"), config.input_index("back_middle")))
+  EXPECT_EQ(back_middle_to_sit(),
+            fresh.net_weight(config.neuron_index("sit"), config.input_index("back_middle")))
       << "the natural set starts afresh, not from what it learned before";
   EXPECT_EQ(brain_.active().network().steps(), 0);
   EXPECT_EQ(brain_.installs(), 2);

@@ -27,7 +27,10 @@ struct Session {
   std::int64_t utime = 0;
   std::vector<double> stimuli;
   explicit Session(const BrainConfig& c)
-      : config(c), network(c), sampler(c.period_ms, static_cast<int>(c.inputs.size())), stimuli(c.inputs.size()) {}
+      : config(c),
+        network(c),
+        sampler(c.period_ms, static_cast<int>(c.inputs.size())),
+        stimuli(c.inputs.size()) {}
 
   // Plays a script that starts now; returns every action selected meanwhile.
   std::vector<int> play(const Script& script) {
@@ -62,8 +65,8 @@ Script button_alone(int button) {
 }
 
 // Pairs until the button alone works; returns how many pairings it took (99: never).
-int pairings_until_conditioned(Model model, const char* button, const char* us, const char* action, double phase,
-                               double lead) {
+int pairings_until_conditioned(Model model, const char* button, const char* us, const char* action,
+                               double phase, double lead) {
   Session session(klopfdog::test::natural_training_brain(model));
   const int b = input(session.config, button);
   const int u = input(session.config, us);
@@ -95,7 +98,8 @@ TEST(Acquisition, HumanPairingConditionsWithinFivePairings) {
     for (const auto& binding : bindings) {
       for (double lead = 0.10; lead <= 0.3001; lead += 0.05) {
         for (double phase = 0.0; phase < 0.096; phase += 0.008) {  // every alignment with the period
-          const int n = pairings_until_conditioned(model, binding.button, binding.us, binding.action, phase, lead);
+          const int n =
+              pairings_until_conditioned(model, binding.button, binding.us, binding.action, phase, lead);
           EXPECT_LE(n, 5) << model_name(model) << " " << binding.button << " lead " << lead << " s, phase "
                           << phase << " s";
         }

@@ -36,7 +36,8 @@ void expect_error(const std::string& text, int line, const std::string& key, con
     EXPECT_EQ(error.line(), line) << error.what();
     EXPECT_EQ(error.key(), key) << error.what();
     EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
-    EXPECT_EQ(std::string(error.what()).rfind("brain.yaml:" + std::to_string(line) + ":", 0), 0u) << error.what();
+    EXPECT_EQ(std::string(error.what()).rfind("brain.yaml:" + std::to_string(line) + ":", 0), 0u)
+        << error.what();
   }
 }
 }  // namespace
@@ -89,7 +90,8 @@ TEST(ConfigFile, MissingSectionsAreNamed) {
 TEST(ConfigFile, BodyNamesAreChecked) {
   auto config = parse_brain_config(with("{action: sit,", "{action: roll,"), "brain.yaml");
   const std::vector<std::string> actions{"forward", "backward", "sit"};
-  const std::vector<std::string> stimuli{"ball", "head", "back_front", "back_middle", "back_rear", "back", "chest", "chin"};
+  const std::vector<std::string> stimuli{"ball",      "head", "back_front", "back_middle",
+                                         "back_rear", "back", "chest",      "chin"};
   try {
     klopfdog::core::check_names_for_body(config, "brain.yaml", actions, stimuli);
     FAIL();
@@ -106,7 +108,8 @@ TEST(ConfigFile, ShippedBehaviourSetsLoad) {
     const auto path = std::string(KLOPFDOG_CONFIG_DIR) + "/" + name + ".yaml";
     EXPECT_NO_THROW(klopfdog::core::load_brain_config(path)) << path;
   }
-  const auto unnatural = klopfdog::core::load_brain_config(std::string(KLOPFDOG_CONFIG_DIR) + "/unnatural.yaml");
+  const auto unnatural =
+      klopfdog::core::load_brain_config(std::string(KLOPFDOG_CONFIG_DIR) + "/unnatural.yaml");
   EXPECT_EQ(unnatural.neurons[unnatural.neuron_index("backward")].us, "ball");
   EXPECT_EQ(unnatural.neurons[unnatural.neuron_index("sit")].us, "head");
   EXPECT_EQ(unnatural.neurons[unnatural.neuron_index("forward")].us, "chest");

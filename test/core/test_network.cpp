@@ -26,7 +26,7 @@ TEST(Klopf1988, HandComputedSteps) {
   step(net, 0, 0);
   EXPECT_EQ(step(net, 1, 0), kNoAction);  // CS onset: y = 0, nothing to learn yet
   EXPECT_DOUBLE_EQ(net.activity(0), 0.0);
-  EXPECT_EQ(step(net, 1, 1), 0);          // US: y 0 -> 1, dy = 1
+  EXPECT_EQ(step(net, 1, 1), 0);  // US: y 0 -> 1, dy = 1
   // excitatory: 0.1 + 1 * c1 * 0.1 * 1 = 0.3; inhibitory: -0.1 + 0.2 -> floored at -0.1
   EXPECT_NEAR(net.excitatory(0, 0), 0.3, 1e-15);
   EXPECT_NEAR(net.inhibitory(0, 0), -0.1, 1e-15);
@@ -75,7 +75,7 @@ TEST(Learning, CoincidentOnsetsLearnNothing) {
     Network net(two_input_brain(model));
     const double before = net.net_weight(0, 0);
     step(net, 0, 0);
-    step(net, 1, 1);  // both onsets in one step: k starts at 1
+    step(net, 1, 1);                                       // both onsets in one step: k starts at 1
     for (int held = 0; held < 4; ++held) step(net, 1, 1);  // offsets beyond tau teach nothing either
     step(net, 0, 0);
     EXPECT_EQ(net.net_weight(0, 0), before) << model_name(model);

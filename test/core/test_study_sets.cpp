@@ -18,8 +18,10 @@ const std::vector<std::string> kTrialOrder{"forward", "sit", "backward"};
 
 // A sets file in a fresh folder beside copies of the shipped configurations.
 std::string sets_file(const std::string& text) {
-  const auto dir = fs::temp_directory_path() / ("klopfdog-study-sets-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const auto dir =
+      fs::temp_directory_path() /
+      ("klopfdog-study-sets-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(dir);
   for (const char* file : {"natural.yaml", "natural-training.yaml", "unnatural.yaml"}) {
     fs::copy_file(fs::path(KLOPFDOG_CONFIG_DIR) / file, dir / file, fs::copy_options::overwrite_existing);
@@ -72,14 +74,17 @@ TEST(StudySets, AFindingTrialInstallsOneBehaviourAlone) {
 TEST(StudySets, MistakesAreRefusedWithLineAndKey) {
   expect_refused("sets:\n  natural:\n    training: natural-training.yaml\n    finding: natural.yaml\n", 4,
                  "sets.natural.finding", "unknown key");
-  expect_refused("sets:\n  natural:\n    training: natural-training.yaml\n", 3, "sets.natural.finding_us", "missing");
+  expect_refused("sets:\n  natural:\n    training: natural-training.yaml\n", 3, "sets.natural.finding_us",
+                 "missing");
   expect_refused("sets:\n  natural:\n    training: nowhere.yaml\n    finding_us: natural.yaml\n", 3,
                  "sets.natural.training", "not a readable file");
-  expect_refused("sets:\n  na tural: {training: natural.yaml, finding_us: natural.yaml}\n", 2, "sets", "not a set name");
-  expect_refused("sets:\n  natural: {training: natural.yaml, finding_us: natural.yaml}\nstart: unnatural\n", 3, "start",
-                 "not one of the sets");
+  expect_refused("sets:\n  na tural: {training: natural.yaml, finding_us: natural.yaml}\n", 2, "sets",
+                 "not a set name");
+  expect_refused("sets:\n  natural: {training: natural.yaml, finding_us: natural.yaml}\nstart: unnatural\n",
+                 3, "start", "not one of the sets");
   expect_refused("sets: {}\n", 0, "sets", "at least one");
-  expect_refused("set:\n  natural: {training: natural.yaml, finding_us: natural.yaml}\n", 1, "set", "unknown key");
+  expect_refused("set:\n  natural: {training: natural.yaml, finding_us: natural.yaml}\n", 1, "set",
+                 "unknown key");
 }
 
 TEST(StudySets, AMistakeInANamedConfigurationIsReportedInThatFile) {

@@ -18,8 +18,9 @@ namespace {
 class WeightsFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() / ("klopfdog-weights-" + std::to_string(::getpid()) + "-" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    directory_ =
+        fs::temp_directory_path() / ("klopfdog-weights-" + std::to_string(::getpid()) + "-" +
+                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(directory_);
   }
   void TearDown() override { fs::remove_all(directory_); }
@@ -84,7 +85,8 @@ TEST_F(WeightsFile, SaveReplacesAtomicallyAndLeavesNoTemporaryFile) {
 
 TEST_F(WeightsFile, SaveIntoAMissingFolderFailsAndKeepsNothing) {
   const auto config = klopfdog::test::natural_training_brain(Model::klopf1988);
-  EXPECT_THROW(klopfdog::core::save_weights(Network(config), config, path("no/such/folder/w.txt")), WeightsError);
+  EXPECT_THROW(klopfdog::core::save_weights(Network(config), config, path("no/such/folder/w.txt")),
+               WeightsError);
 }
 
 TEST_F(WeightsFile, CorruptTruncatedOrForeignFilesAreRefusedAndChangeNothing) {

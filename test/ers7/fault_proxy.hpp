@@ -28,9 +28,9 @@
 namespace klopfdog::test {
 
 struct Faults {
-  double drop = 0.0;       // probability per frame
-  double duplicate = 0.0;  // probability per frame: sent twice
-  double reorder = 0.0;    // probability per frame: held back and sent after the next one
+  double drop = 0.0;                   // probability per frame
+  double duplicate = 0.0;              // probability per frame: sent twice
+  double reorder = 0.0;                // probability per frame: held back and sent after the next one
   std::chrono::milliseconds delay{0};  // every frame, in order
 };
 
@@ -138,8 +138,10 @@ class FaultProxy {
       const int left = static_cast<int>(w.input.size() - at);
       const auto r = protocol::parse_frame(w.input.data() + at, left, &v);
       if (r == protocol::kNeedMore) break;
-      const int size = r == protocol::kParsed ? v.frame_size : protocol::resync_offset(w.input.data() + at, left);
-      Bytes frame(w.input.begin() + static_cast<std::ptrdiff_t>(at), w.input.begin() + static_cast<std::ptrdiff_t>(at + size));
+      const int size =
+          r == protocol::kParsed ? v.frame_size : protocol::resync_offset(w.input.data() + at, left);
+      Bytes frame(w.input.begin() + static_cast<std::ptrdiff_t>(at),
+                  w.input.begin() + static_cast<std::ptrdiff_t>(at + size));
       at += static_cast<std::size_t>(size);
       if (cut_) continue;
       if (way == 0) captured_.push_back(frame);
@@ -187,8 +189,8 @@ class FaultProxy {
   void run() {
     while (running_) {
       if (drop_requested_.exchange(false)) close_pair();
-      std::vector<pollfd> fds = {{listen_fd_, POLLIN, 0}, {inject_fd_, POLLIN, 0}, {pc_fd_, POLLIN, 0},
-                                 {robot_fd_, POLLIN, 0}};
+      std::vector<pollfd> fds = {
+          {listen_fd_, POLLIN, 0}, {inject_fd_, POLLIN, 0}, {pc_fd_, POLLIN, 0}, {robot_fd_, POLLIN, 0}};
       for (int fd : injectors_) fds.push_back({fd, POLLIN, 0});
       ::poll(fds.data(), fds.size(), 2);
       if (fds[0].revents & POLLIN) accept_pc();
@@ -198,7 +200,8 @@ class FaultProxy {
       }
       const auto now = Clock::now();
       if (pc_fd_ >= 0 && (fds[2].revents & (POLLIN | POLLHUP | POLLERR)) && !pump(pc_fd_, 0)) close_pair();
-      if (robot_fd_ >= 0 && (fds[3].revents & (POLLIN | POLLHUP | POLLERR)) && !pump(robot_fd_, 1)) close_pair();
+      if (robot_fd_ >= 0 && (fds[3].revents & (POLLIN | POLLHUP | POLLERR)) && !pump(robot_fd_, 1))
+        close_pair();
       for (std::size_t i = 4; i < fds.size(); ++i) {
         if (!(fds[i].revents & (POLLIN | POLLHUP))) continue;
         std::uint8_t buffer[4096];

@@ -76,11 +76,13 @@ class RobotClient {
         })) {
       return false;
     }
-    return await(run_robot, [&](const protocol::FrameView& v) { return session_.accept_welcome(v, welcome_); });
+    return await(run_robot,
+                 [&](const protocol::FrameView& v) { return session_.accept_welcome(v, welcome_); });
   }
   const protocol::Welcome& welcome() const { return welcome_; }
 
-  std::vector<std::uint8_t> command_bytes(actions::Action action, openr::LinkCommandKind kind = openr::kCommandAction) {
+  std::vector<std::uint8_t> command_bytes(actions::Action action,
+                                          openr::LinkCommandKind kind = openr::kCommandAction) {
     protocol::Command command{};
     command.command.kind = kind;
     command.command.action = action;
@@ -123,11 +125,16 @@ class RobotClient {
       actions::ActionEvent event;
       protocol::Pong pong;
       protocol::CameraChunk chunk;
-      if (protocol::decode_sensor(v, &sensor)) out.sensors.push_back(sensor);
-      else if (protocol::decode_health(v, &health)) out.health.push_back(health);
-      else if (protocol::decode_event(v, &event)) out.events.push_back(event);
-      else if (protocol::decode_pong(v, &pong)) out.pongs.push_back(pong);
-      else if (protocol::decode_camera_chunk(v, &chunk)) ++out.camera_chunks;
+      if (protocol::decode_sensor(v, &sensor))
+        out.sensors.push_back(sensor);
+      else if (protocol::decode_health(v, &health))
+        out.health.push_back(health);
+      else if (protocol::decode_event(v, &event))
+        out.events.push_back(event);
+      else if (protocol::decode_pong(v, &pong))
+        out.pongs.push_back(pong);
+      else if (protocol::decode_camera_chunk(v, &chunk))
+        ++out.camera_chunks;
       return false;
     });
     return out;
@@ -144,7 +151,8 @@ class RobotClient {
   }
 
  private:
-  bool await(const std::function<void()>& run_robot, const std::function<bool(const protocol::FrameView&)>& done) {
+  bool await(const std::function<void()>& run_robot,
+             const std::function<bool(const protocol::FrameView&)>& done) {
     for (int i = 0; i < 60; ++i) {
       run_robot();
       bool closed = false;

@@ -45,15 +45,17 @@ TEST(Sha256, Fips180Examples) {
   EXPECT_EQ(sha256_hex({}), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   EXPECT_EQ(sha256_hex(bytes_of("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq")),
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  EXPECT_EQ(sha256_hex(bytes_of("abcdefghbcdefghicdefghijdefghijkefghijklfghijklmghijklmnhijklmnoijklmnopjklmnopqklmnopq"
-                                "rlmnopqrsmnopqrstnopqrstu")),
+  EXPECT_EQ(sha256_hex(bytes_of(
+                "abcdefghbcdefghicdefghijdefghijkefghijklfghijklmghijklmnhijklmnoijklmnopjklmnopqklmnopq"
+                "rlmnopqrsmnopqrstnopqrstu")),
             "cf5b16a778af8380036ce59e7b0492370b249b11e8f07a51afac45037afee9d1");
   EXPECT_EQ(sha256_hex(std::vector<std::uint8_t>(1000000, 'a')),
             "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
 TEST(Sha256, PiecesHashAsTheWhole) {
-  const auto data = bytes_of("The quick brown fox jumps over the lazy dog, again and again and again, past a block");
+  const auto data =
+      bytes_of("The quick brown fox jumps over the lazy dog, again and again and again, past a block");
   for (std::size_t split = 0; split <= data.size(); split += 7) {
     Sha256 hash;
     hash.update(data.data(), split);
@@ -75,14 +77,17 @@ TEST(HmacSha256, Rfc4231TestCases) {
   for (int i = 1; i <= 25; ++i) key4.push_back(static_cast<std::uint8_t>(i));
   EXPECT_EQ(hmac_hex(key4, std::vector<std::uint8_t>(50, 0xcd)),
             "82558a389a443c0ea4cc819899f2083a85f0faa3e578f8077a2e3ff46729665b");
-  EXPECT_EQ(hmac_hex(std::vector<std::uint8_t>(20, 0x0c), bytes_of("Test With Truncation")).substr(0, 32),
-            "a3b6167473100ee06e0c796c2955552b");  // test case 5: truncated to 128 bits, as the protocol's MAC is
+  EXPECT_EQ(
+      hmac_hex(std::vector<std::uint8_t>(20, 0x0c), bytes_of("Test With Truncation")).substr(0, 32),
+      "a3b6167473100ee06e0c796c2955552b");  // test case 5: truncated to 128 bits, as the protocol's MAC is
   const std::vector<std::uint8_t> long_key(131, 0xaa);
   EXPECT_EQ(hmac_hex(long_key, bytes_of("Test Using Larger Than Block-Size Key - Hash Key First")),
             "60e431591ee0b67f0d8a26aacbf5b77f8e0bc6213728c5140546040f0ee37f54");
-  EXPECT_EQ(hmac_hex(long_key, bytes_of("This is a test using a larger than block-size key and a larger than block-size "
-                                        "data. The key needs to be hashed before being used by the HMAC algorithm.")),
-            "9b09ffa71b942fcb27635fbcd5b0e944bfdc63644f0713938a7f51535c3a35e2");
+  EXPECT_EQ(
+      hmac_hex(long_key,
+               bytes_of("This is a test using a larger than block-size key and a larger than block-size "
+                        "data. The key needs to be hashed before being used by the HMAC algorithm.")),
+      "9b09ffa71b942fcb27635fbcd5b0e944bfdc63644f0713938a7f51535c3a35e2");
 }
 
 TEST(Crypto, RobotAndOpenSslAgreeOnRandomInputs) {
@@ -96,14 +101,16 @@ TEST(Crypto, RobotAndOpenSslAgreeOnRandomInputs) {
     std::uint8_t ours[32], theirs[32];
     sha256(data.data(), data.size(), ours);
     ers7_link::openssl_sha256(data, theirs);
-    ASSERT_EQ(hex(ours, 32), hex(theirs, 32)) << "SHA-256, trial " << trial << ", " << data.size() << " bytes";
+    ASSERT_EQ(hex(ours, 32), hex(theirs, 32))
+        << "SHA-256, trial " << trial << ", " << data.size() << " bytes";
     // In pieces, as the codec feeds it: the label, then the frame.
     const std::size_t split = data.empty() ? 0 : random() % data.size();
     const std::uint8_t* pieces[2] = {data.data(), data.data() + split};
     const std::size_t sizes[2] = {split, data.size() - split};
     robot.hmac(key.data(), key.size(), pieces, sizes, 2, ours);
     openssl.hmac(key.data(), key.size(), pieces, sizes, 2, theirs);
-    ASSERT_EQ(hex(ours, 32), hex(theirs, 32)) << "HMAC, trial " << trial << ", key " << key.size() << " bytes";
+    ASSERT_EQ(hex(ours, 32), hex(theirs, 32))
+        << "HMAC, trial " << trial << ", key " << key.size() << " bytes";
   }
 }
 

@@ -28,7 +28,8 @@ class Observer {
   explicit Observer(const std::string& url)
       : transport_(url),
         frames_(&transport_, channels_.sensor_frame, [this](const lcmt_sensor_frame& f) { frame_ = f; }),
-        health_(lcm_subscribe(transport_.lcm(), channels_.link_health.c_str(), &Observer::on_link_health, this)) {}
+        health_(lcm_subscribe(transport_.lcm(), channels_.link_health.c_str(), &Observer::on_link_health,
+                              this)) {}
   ~Observer() { lcm_unsubscribe(transport_.lcm(), health_); }
   bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
     const auto deadline = Clock::now() + timeout;
@@ -38,7 +39,9 @@ class Observer {
     }
     return true;
   }
-  void pass(std::chrono::milliseconds how_long) { wait_for([] { return false; }, how_long); }
+  void pass(std::chrono::milliseconds how_long) {
+    wait_for([] { return false; }, how_long);
+  }
   std::int8_t posture() const { return frame_ ? frame_->posture : -1; }
   std::int8_t action() const { return frame_ ? frame_->action : -1; }
   const std::optional<lcmt_sensor_frame>& frame() const { return frame_; }
@@ -73,7 +76,8 @@ std::vector<MotionLine> motion_lines(test::PipedChild& emulator) {
   for (const auto& line : emulator.lines()) {
     std::smatch m;
     if (!std::regex_search(line.text, m, pattern)) continue;
-    out.push_back({Clock::time_point(std::chrono::microseconds(std::stoll(m[1].str()))), m[2].str(), m[3].str() == "1"});
+    out.push_back({Clock::time_point(std::chrono::microseconds(std::stoll(m[1].str()))), m[2].str(),
+                   m[3].str() == "1"});
   }
   return out;
 }
@@ -87,20 +91,23 @@ TEST(Ers7Chain, TheDogTrainsOverTheAuthenticatedLinkHaltsWhenItIsCutAndRemembers
   const std::string key_file = (dir / "link.key").string();
   std::ofstream(key_file) << "# test key\n00112233445566778899aabbccddeeff0123456789abcdef0123456789abcdef\n";
   const auto url = test::test_url(7731);
-  test::PipedChild emulator({bin("klopfdog-ers7-emulator"), "--port", "0", "--key-file", key_file, "--no-camera",
-                             "--trainer-stdin", "--report-motion"});
+  test::PipedChild emulator({bin("klopfdog-ers7-emulator"), "--port", "0", "--key-file", key_file,
+                             "--no-camera", "--trainer-stdin", "--report-motion"});
   ASSERT_TRUE(emulator.started());
   const auto port = emulator.wait_for(std::regex(R"(listening on 127\.0\.0\.1:(\d+))"), 10s);
   ASSERT_TRUE(port.has_value());
   test::FaultProxy proxy(std::stoi(*port));
   Observer observer(url);
-  test::Child brain({test::brain_binary(), "--config", test::config_path("natural-training.yaml"), "--lcm-url", url});
-  test::Child body({bin("klopfdog-body"), "--backend", "ers7", "--robot", "127.0.0.1:" + std::to_string(proxy.port()),
-                    "--key-file", key_file, "--camera-fps", "0", "--lcm-url", url});
+  test::Child brain(
+      {test::brain_binary(), "--config", test::config_path("natural-training.yaml"), "--lcm-url", url});
+  test::Child body({bin("klopfdog-body"), "--backend", "ers7", "--robot",
+                    "127.0.0.1:" + std::to_string(proxy.port()), "--key-file", key_file, "--camera-fps", "0",
+                    "--lcm-url", url});
   ASSERT_TRUE(brain.started() && body.started());
   ASSERT_TRUE(observer.wait_for([&] { return observer.frame() && observer.frame()->posture == 0; }, 15s))
       << "no standing dog on SENSOR_FRAME";
-  ASSERT_TRUE(observer.wait_for([&] { return observer.link() && observer.link()->state == lcmt_link_health::STATE_UP; }, 2s));
+  ASSERT_TRUE(observer.wait_for(
+      [&] { return observer.link() && observer.link()->state == lcmt_link_health::STATE_UP; }, 2s));
 
   const auto hands = [&](const char* line) { emulator.write_line(line); };
   hands("press back_middle");  // before training the button does nothing
@@ -125,7 +132,8 @@ TEST(Ers7Chain, TheDogTrainsOverTheAuthenticatedLinkHaltsWhenItIsCutAndRemembers
   const std::string forged =
       "python3 -c \"import socket,zlib,struct,os; p=bytes([16,3,0,0,0,0,0,0]); "
       "h=b'KD'+bytes([1,16])+struct.pack('<HHI',len(p),0,50000); f=h+p+os.urandom(16); "
-      "s=socket.create_connection(('127.0.0.1'," + std::to_string(proxy.injection_port()) +
+      "s=socket.create_connection(('127.0.0.1'," +
+      std::to_string(proxy.injection_port()) +
       ")); s.sendall(f+struct.pack('<I',zlib.crc32(f))); s.close()\"";
   ASSERT_EQ(std::system(forged.c_str()), 0);
   observer.pass(600ms);
@@ -144,16 +152,23 @@ TEST(Ers7Chain, TheDogTrainsOverTheAuthenticatedLinkHaltsWhenItIsCutAndRemembers
   std::printf("cut: the emulated dog was halted %.0f ms after the link went silent\n", halt_ms);
   EXPECT_LE(halt_ms, 500.0);
   proxy.restore();
-  ASSERT_TRUE(observer.wait_for([&] { return observer.link() && observer.link()->reconnects >= 1 &&
-                                             observer.link()->state == lcmt_link_health::STATE_UP; }, 6s));
+  ASSERT_TRUE(observer.wait_for(
+      [&] {
+        return observer.link() && observer.link()->reconnects >= 1 &&
+               observer.link()->state == lcmt_link_health::STATE_UP;
+      },
+      6s));
   EXPECT_TRUE(observer.wait_for([&] { return observer.action() == actions::kBackward; }, 4s))
       << "after reconnecting the dog carries on";
-  EXPECT_TRUE(observer.wait_for([&] {
-    for (const auto& m : motion_lines(emulator)) {
-      if (m.at > halted && m.walking && m.action == "backward") return true;
-    }
-    return false;
-  }, 3s)) << "the emulated dog walks backward again";
+  EXPECT_TRUE(observer.wait_for(
+      [&] {
+        for (const auto& m : motion_lines(emulator)) {
+          if (m.at > halted && m.walking && m.action == "backward") return true;
+        }
+        return false;
+      },
+      3s))
+      << "the emulated dog walks backward again";
 
   hands("hand_away");
   observer.pass(1500ms);

@@ -28,8 +28,10 @@ class Watcher {
       : transport_(url),
         publisher_(transport_),
         frames_(&transport_, channels_.sensor_frame, [this](const lcmt_sensor_frame& f) { frame_ = f; }),
-        answers_(&transport_, channels_.brain_installed, [this](const lcmt_brain_installed& a) { answer_ = a; }),
-        heartbeats_(&transport_, channels_.brain_heartbeat, [this](const lcmt_heartbeat& h) { heartbeat_ = h; }) {}
+        answers_(&transport_, channels_.brain_installed,
+                 [this](const lcmt_brain_installed& a) { answer_ = a; }),
+        heartbeats_(&transport_, channels_.brain_heartbeat,
+                    [this](const lcmt_heartbeat& h) { heartbeat_ = h; }) {}
   bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (!done()) {
@@ -38,7 +40,9 @@ class Watcher {
     }
     return true;
   }
-  void pass(std::chrono::milliseconds how_long) { wait_for([] { return false; }, how_long); }
+  void pass(std::chrono::milliseconds how_long) {
+    wait_for([] { return false; }, how_long);
+  }
   std::int8_t posture() const { return frame_ ? frame_->posture : -1; }
   std::int8_t action() const { return frame_ ? frame_->action : -1; }
   void send_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes) {
@@ -81,17 +85,18 @@ TEST(Ers7Study, TheExperimenterSwapsSetsAndMarksTrialsAndTheLogGivesTheReport) {
   std::ofstream(key_file) << "# test key\n00112233445566778899aabbccddeeff0123456789abcdef0123456789abcdef\n";
   const auto url = test::test_url(7741);
   const auto sets = test::config_path("study-sets.yaml");
-  test::PipedChild emulator({bin("klopfdog-ers7-emulator"), "--port", "0", "--key-file", key_file, "--no-camera",
-                             "--trainer-stdin"});
+  test::PipedChild emulator({bin("klopfdog-ers7-emulator"), "--port", "0", "--key-file", key_file,
+                             "--no-camera", "--trainer-stdin"});
   ASSERT_TRUE(emulator.started());
   const auto port = emulator.wait_for(std::regex(R"(listening on 127\.0\.0\.1:(\d+))"), 10s);
   ASSERT_TRUE(port.has_value());
   Watcher watcher(url);
   test::Child brain({test::brain_binary(), "--study-sets", sets, "--lcm-url", url});
-  test::Child body({bin("klopfdog-body"), "--backend", "ers7", "--robot", "127.0.0.1:" + *port, "--key-file", key_file,
-                    "--camera-fps", "0", "--lcm-url", url});
+  test::Child body({bin("klopfdog-body"), "--backend", "ers7", "--robot", "127.0.0.1:" + *port, "--key-file",
+                    key_file, "--camera-fps", "0", "--lcm-url", url});
   ASSERT_TRUE(brain.started() && body.started());
-  ASSERT_TRUE(watcher.wait_for([&] { return watcher.posture() == 0; }, 15s)) << "no standing dog on SENSOR_FRAME";
+  ASSERT_TRUE(watcher.wait_for([&] { return watcher.posture() == 0; }, 15s))
+      << "no standing dog on SENSOR_FRAME";
 
   test::PipedChild console({bin("klopfdog-study-console"), "--subject", "5", "--log", log, "--lcm-url", url});
   ASSERT_TRUE(console.started());
@@ -137,7 +142,8 @@ TEST(Ers7Study, TheExperimenterSwapsSetsAndMarksTrialsAndTheLogGivesTheReport) {
   hands("hand_away");
   watcher.pass(1500ms);
   hands("press back_front");
-  EXPECT_TRUE(watcher.wait_for([&] { return watcher.posture() == kSitting; }, 6s)) << "back_front alone sits the dog";
+  EXPECT_TRUE(watcher.wait_for([&] { return watcher.posture() == kSitting; }, 6s))
+      << "back_front alone sits the dog";
   hands("release back_front");
   keys("E");
   ASSERT_TRUE(said(R"(trial 2 ended done)"));
@@ -148,7 +154,8 @@ TEST(Ers7Study, TheExperimenterSwapsSetsAndMarksTrialsAndTheLogGivesTheReport) {
   EXPECT_TRUE(watcher.wait_for([&] { return watcher.answer() && watcher.answer()->request == 9000; }, 3s));
   EXPECT_FALSE(watcher.answer()->accepted);
   EXPECT_EQ(watcher.answer()->set, "unnatural") << "the running set goes on";
-  EXPECT_TRUE(watcher.wait_for([&] { return watcher.heartbeat() && watcher.heartbeat()->dropped_malformed >= 1; }, 3s));
+  EXPECT_TRUE(watcher.wait_for(
+      [&] { return watcher.heartbeat() && watcher.heartbeat()->dropped_malformed >= 1; }, 3s));
 
   // A finding trial the experimenter gives up on.
   keys("F");
@@ -164,31 +171,38 @@ TEST(Ers7Study, TheExperimenterSwapsSetsAndMarksTrialsAndTheLogGivesTheReport) {
   // The report from the session's log.
   const auto report = dir / "report";
   std::string output;
-  ASSERT_EQ(test::run_command(bin("klopfdog-study-report") + " --out " + report.string() + " " + log, &output), 0)
+  ASSERT_EQ(
+      test::run_command(bin("klopfdog-study-report") + " --out " + report.string() + " " + log, &output), 0)
       << output;
   const auto csv = read_file(report / "trials.csv");
-  EXPECT_TRUE(std::regex_search(csv, std::regex(",5,0,unnatural,finding_us,1,natural,sit,back,natural\\.yaml,0,1,")))
+  EXPECT_TRUE(
+      std::regex_search(csv, std::regex(",5,0,unnatural,finding_us,1,natural,sit,back,natural\\.yaml,0,1,")))
       << csv;
-  EXPECT_TRUE(std::regex_search(csv, std::regex(",5,0,unnatural,training,1,unnatural,task,chest\\+head\\+ball,"
-                                                "unnatural\\.yaml,0,1,")))
+  EXPECT_TRUE(
+      std::regex_search(csv, std::regex(",5,0,unnatural,training,1,unnatural,task,chest\\+head\\+ball,"
+                                        "unnatural\\.yaml,0,1,")))
       << csv;
-  EXPECT_TRUE(std::regex_search(csv, std::regex(",5,0,unnatural,finding_us,2,unnatural,forward,chest,unnatural\\.yaml,0,0,")))
+  EXPECT_TRUE(std::regex_search(
+      csv, std::regex(",5,0,unnatural,finding_us,2,unnatural,forward,chest,unnatural\\.yaml,0,0,")))
       << csv;
   EXPECT_NE(read_file(report / "report.md").find("People"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(report / "fig8.png"));
 
   // The session replays bit for bit, set swaps included.
-  ASSERT_EQ(test::run_command(test::brain_binary() + " --study-sets " + sets + " --replay " + log + " --check", &output), 0)
+  ASSERT_EQ(test::run_command(
+                test::brain_binary() + " --study-sets " + sets + " --replay " + log + " --check", &output),
+            0)
       << output;
   EXPECT_NE(output.find("identical to the log"), std::string::npos) << output;
   std::filesystem::remove_all(dir);
 }
 
 TEST(Ers7Study, TheConsoleSaysSoWhenNoStudyBrainAnswers) {
-  test::PipedChild console({bin("klopfdog-study-console"), "--subject", "1", "--lcm-url", test::test_url(7742)});
+  test::PipedChild console(
+      {bin("klopfdog-study-console"), "--subject", "1", "--lcm-url", test::test_url(7742)});
   ASSERT_TRUE(console.started());
-  EXPECT_TRUE(console.wait_for(std::regex(R"(no study brain answered request 0 \(is klopfdog brain --study-sets running)"),
-                               6s));
+  EXPECT_TRUE(console.wait_for(
+      std::regex(R"(no study brain answered request 0 \(is klopfdog brain --study-sets running)"), 6s));
   console.write_line("q");
   EXPECT_TRUE(console.wait_for(std::regex(R"(study-console: 0 trials)"), 3s));
 }

@@ -60,7 +60,9 @@ TEST(Ers7Link, TheBackendDrivesTheDogAndSeesTheBallAtTheDefaultCameraSetting) {
   const auto key = test::test_key();
   test::WallDog dog(key, /*camera=*/true);
   ASSERT_TRUE(dog.wait_until(running, 8s));
-  dog.with([](test::EmulatedDog& d) { d.world.trainer().show_ball_in_front(0.4, 0.0, 0.2); });  // held up to the nose
+  dog.with([](test::EmulatedDog& d) {
+    d.world.trainer().show_ball_in_front(0.4, 0.0, 0.2);
+  });  // held up to the nose
   ers7_link::Ers7BodyConfig config = pc_config(dog.port(), key);
   config.camera_fps = 8;  // the defaults: 8 fps of the 104 x 80 layer
   ers7_link::Ers7Body body(config);
@@ -71,21 +73,23 @@ TEST(Ers7Link, TheBackendDrivesTheDogAndSeesTheBallAtTheDefaultCameraSetting) {
   const auto started = Clock::now();
   controller.run(3s, actions::kNone);
   const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
-  const long bytes = dog.with([](test::EmulatedDog& d) { return d.body->transport().bytes_sent(); }) - bytes_before;
+  const long bytes =
+      dog.with([](test::EmulatedDog& d) { return d.body->transport().bytes_sent(); }) - bytes_before;
   const auto health = body.link_health();
   EXPECT_EQ(health.state, ers7_link::LinkState::kUp);
   EXPECT_EQ(health.camera_width, 104);
   EXPECT_EQ(health.camera_height, 80);
   EXPECT_GE(controller.frames, 80) << "a frame every 32 ms";
   EXPECT_GE(health.camera_images, 18) << "about 8 images a second";
-  EXPECT_GE(health.balls_seen, health.camera_images - 2) << "the detector finds the ball in the 104 x 80 images";
+  EXPECT_GE(health.balls_seen, health.camera_images - 2)
+      << "the detector finds the ball in the 104 x 80 images";
   EXPECT_TRUE(controller.last.ball.seen);
   hal::StimulusDeriver deriver{hal::Calibration{}};
   EXPECT_EQ(deriver.derive(controller.last)[static_cast<std::size_t>(hal::Stimulus::kBall)], 1.0)
       << "the ball stimulus, as the brain gets it (area " << controller.last.ball.area << ")";
   const double mbit_per_s = bytes * 8e-6 / seconds;
-  std::printf("robot -> PC at the default camera setting: %.0f B/s = %.2f Mbit/s (%ld images)\n", bytes / seconds,
-              mbit_per_s, static_cast<long>(health.camera_images));
+  std::printf("robot -> PC at the default camera setting: %.0f B/s = %.2f Mbit/s (%ld images)\n",
+              bytes / seconds, mbit_per_s, static_cast<long>(health.camera_images));
   EXPECT_LT(mbit_per_s, 2.0) << "within 802.11b's practical budget";
   EXPECT_GT(mbit_per_s, 1.0);
 
@@ -130,7 +134,8 @@ TEST(Ers7Link, ALossyLinkDropsDuplicatesDelaysAndReordersFramesAndTheSessionHold
   Controller controller(body);
   controller.run(500ms, actions::kNone);
   ASSERT_EQ(body.link_health().state, ers7_link::LinkState::kUp);
-  // The PC sends about 20 frames a second, the dog over 40: more duplicates towards the dog, so that some surely come.
+  // The PC sends about 20 frames a second, the dog over 40: more duplicates towards the dog, so that some
+  // surely come.
   proxy.set_faults({0.05, 0.15, 0.05, 20ms}, {0.05, 0.05, 0.05, 20ms});
   controller.run(3s, actions::kForward);
   EXPECT_TRUE(dog.with(walking)) << "commands get through a lossy link";
@@ -140,7 +145,8 @@ TEST(Ers7Link, ALossyLinkDropsDuplicatesDelaysAndReordersFramesAndTheSessionHold
   EXPECT_GT(health.rejected_replayed, 0) << "duplicates are dropped";
   EXPECT_GE(health.round_trip_ms, 40.0) << "20 ms each way";
   EXPECT_GE(controller.frames, 70);
-  const long robot_replayed = dog.with([](test::EmulatedDog& d) { return d.body->transport().rejected(openr::kRejectReplayed); });
+  const long robot_replayed =
+      dog.with([](test::EmulatedDog& d) { return d.body->transport().rejected(openr::kRejectReplayed); });
   EXPECT_GT(robot_replayed, 0);
   const auto to_robot = proxy.counts(0), to_pc = proxy.counts(1);
   EXPECT_GT(to_robot.dropped + to_robot.duplicated + to_robot.reordered, 0);
@@ -172,7 +178,8 @@ TEST(Ers7Link, ACutLinkHaltsTheDogWithin500msAndItCarriesOnAfterReconnecting) {
   const auto stand_ms = std::chrono::duration<double, std::milli>(stood - cut_at).count();
   std::printf("cut: halt commanded after %.0f ms, the walk ended after %.0f ms\n", halt_ms, stand_ms);
   EXPECT_LE(halt_ms, 500.0);
-  EXPECT_GE(halt_ms, 300.0) << "not before the last valid frame (at most 100 ms before the cut) is 448 ms old";
+  EXPECT_GE(halt_ms, 300.0)
+      << "not before the last valid frame (at most 100 ms before the cut) is 448 ms old";
   EXPECT_FALSE(dog.with(walking));
   EXPECT_TRUE(dog.with([](test::EmulatedDog& d) { return d.body->link().latest_health().link_silent; }));
 
@@ -227,13 +234,15 @@ int send_from_third_process(int port, const std::vector<std::uint8_t>& bytes) {
   char two[3];
   for (auto b : bytes) std::snprintf(two, sizeof two, "%02x", b), hex += two;
   const std::string command = "python3 -c \"import socket,sys; s=socket.create_connection(('127.0.0.1'," +
-                              std::to_string(port) + ")); s.sendall(bytes.fromhex(sys.argv[1])); s.close()\" " + hex;
+                              std::to_string(port) +
+                              ")); s.sendall(bytes.fromhex(sys.argv[1])); s.close()\" " + hex;
   return std::system(command.c_str());
 }
 
 std::vector<std::uint8_t> with_crc(std::vector<std::uint8_t> frame) {
   const std::uint32_t crc = protocol::crc32(frame.data(), frame.size() - protocol::kCrcBytes);
-  for (int i = 0; i < 4; ++i) frame[frame.size() - 4 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
+  for (int i = 0; i < 4; ++i)
+    frame[frame.size() - 4 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
   return frame;
 }
 
@@ -270,10 +279,12 @@ TEST(Ers7Link, BadInputIsRejectedAndCountedAndNeitherSideFalters) {
   ers7_link::Frame f{};
   const protocol::BuiltinMac mac;
   const std::uint8_t guessed_key[protocol::kKeyBytes] = {};
-  const int forged_size = protocol::seal_frame(f.data(), protocol::kCommand, protocol::encode_command(sit, f.data() + protocol::kHeaderBytes),
-                                               genuine[8] + 1000u, protocol::kToRobot, guessed_key, mac);
+  const int forged_size = protocol::seal_frame(
+      f.data(), protocol::kCommand, protocol::encode_command(sit, f.data() + protocol::kHeaderBytes),
+      genuine[8] + 1000u, protocol::kToRobot, guessed_key, mac);
   const std::vector<std::uint8_t> forged(f.begin(), f.begin() + forged_size);
-  const int bare_size = protocol::seal_frame(f.data(), protocol::kCommand, protocol::encode_command(sit, f.data() + protocol::kHeaderBytes),
+  const int bare_size = protocol::seal_frame(f.data(), protocol::kCommand,
+                                             protocol::encode_command(sit, f.data() + protocol::kHeaderBytes),
                                              genuine[8] + 1001u, protocol::kToRobot, nullptr, mac);
   const std::vector<std::uint8_t> unauthenticated(f.begin(), f.begin() + bare_size);
   std::vector<std::uint8_t> oversized = {'K', 'D', 1, protocol::kCommand, 0xff, 0xff, 0, 0, 1, 0, 0, 0};
@@ -283,7 +294,8 @@ TEST(Ers7Link, BadInputIsRejectedAndCountedAndNeitherSideFalters) {
   std::vector<std::uint8_t> damaged = genuine;
   damaged[protocol::kHeaderBytes] ^= 0x40;
 
-  ASSERT_EQ(send_from_third_process(proxy.injection_port(), forged), 0) << "python3 is needed for the third process";
+  ASSERT_EQ(send_from_third_process(proxy.injection_port(), forged), 0)
+      << "python3 is needed for the third process";
   for (const auto& bytes : {genuine, altered, unauthenticated, oversized, garbage, damaged, truncated}) {
     proxy.inject_to_robot(bytes);
     controller.run(100ms, actions::kForward);
@@ -313,16 +325,21 @@ TEST(Ers7Link, APcWithoutTheKeyIsRefusedAndDisconnected) {
   test::WallDog dog(key);
   test::RobotClient stranger(dog.port(), test::test_key(99));
   ASSERT_TRUE(stranger.connected());
-  EXPECT_FALSE(stranger.handshake([] { std::this_thread::sleep_for(5ms); })) << "the robot's proof does not check out";
+  EXPECT_FALSE(stranger.handshake([] { std::this_thread::sleep_for(5ms); }))
+      << "the robot's proof does not check out";
   // The stranger ignores that and answers anyway with a made-up proof.
   ers7_link::Frame f{};
   protocol::Response response{};
   const protocol::BuiltinMac mac;
-  const int size = protocol::seal_frame(f.data(), protocol::kResponse, protocol::encode_response(response, f.data() + protocol::kHeaderBytes),
-                                        0, protocol::kToRobot, nullptr, mac);
+  const int size = protocol::seal_frame(
+      f.data(), protocol::kResponse, protocol::encode_response(response, f.data() + protocol::kHeaderBytes),
+      0, protocol::kToRobot, nullptr, mac);
   stranger.send_raw(f.data(), size);
   EXPECT_TRUE(stranger.closed_by_robot([] { std::this_thread::sleep_for(10ms); }, 100));
-  EXPECT_GE(dog.with([](test::EmulatedDog& d) { return d.body->transport().rejected(openr::kRejectUnauthenticated); }), 1);
+  EXPECT_GE(dog.with([](test::EmulatedDog& d) {
+    return d.body->transport().rejected(openr::kRejectUnauthenticated);
+  }),
+            1);
   EXPECT_EQ(dog.with([](test::EmulatedDog& d) { return d.body->transport().sessions(); }), 0);
   // And the real PC gets in afterwards.
   ers7_link::Ers7Body body(pc_config(dog.port(), key));

@@ -51,7 +51,9 @@ TEST(Ers7LinkNoAllocation, ALiveSessionWithTheCameraAllocatesNothingOnTheRobot) 
   const long allocations = scope.count();
   EXPECT_EQ(allocations, 0) << (test::counts_malloc() ? "malloc and new" : "operator new") << " counted";
   EXPECT_TRUE(dog.body->transport().authenticated());
-  EXPECT_GE(dog.body->transport().camera_images_sent() - images_before, 100) << "the camera streamed all along";
+  EXPECT_GE(dog.body->transport().camera_images_sent() - images_before, 100)
+      << "the camera streamed all along";
   EXPECT_EQ(dog.body->transport().rejected_total(), 0);
-  std::printf("20 s of a live session: %ld bytes to the PC, %ld allocations on the robot\n", received, allocations);
+  std::printf("20 s of a live session: %ld bytes to the PC, %ld allocations on the robot\n", received,
+              allocations);
 }

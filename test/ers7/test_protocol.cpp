@@ -18,7 +18,7 @@ using namespace klopfdog::protocol;
 namespace {
 
 const BuiltinMac kMac;
-const std::uint8_t kKey[kKeyBytes] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16,
+const std::uint8_t kKey[kKeyBytes] = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16,
                                       17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32};
 
 struct Built {
@@ -32,14 +32,15 @@ Built command_frame(actions::Action action, std::uint32_t sequence, const std::u
   c.command.kind = openr::kCommandAction;
   c.command.action = action;
   c.answers_frame = 42;
-  f.size = seal_frame(f.bytes.data(), kCommand, encode_command(c, f.bytes.data() + kHeaderBytes), sequence, kToRobot,
-                      key, kMac);
+  f.size = seal_frame(f.bytes.data(), kCommand, encode_command(c, f.bytes.data() + kHeaderBytes), sequence,
+                      kToRobot, key, kMac);
   return f;
 }
 
 void fix_crc(Built& f) {
   const std::uint32_t crc = crc32(f.bytes.data(), static_cast<std::size_t>(f.size - kCrcBytes));
-  for (int i = 0; i < 4; ++i) f.bytes[static_cast<std::size_t>(f.size - kCrcBytes + i)] = static_cast<std::uint8_t>(crc >> (8 * i));
+  for (int i = 0; i < 4; ++i)
+    f.bytes[static_cast<std::size_t>(f.size - kCrcBytes + i)] = static_cast<std::uint8_t>(crc >> (8 * i));
 }
 
 openr::LinkSensorFrame sample_sensor_frame() {
@@ -81,7 +82,8 @@ TEST(WireCodec, ACommandRoundTripsAndAuthenticates) {
 TEST(WireCodec, SensorFrameHealthEventAndCameraChunkRoundTrip) {
   Built f;
   const openr::LinkSensorFrame sent = sample_sensor_frame();
-  f.size = seal_frame(f.bytes.data(), kSensor, encode_sensor(sent, f.bytes.data() + kHeaderBytes), 1, kToPc, kKey, kMac);
+  f.size = seal_frame(f.bytes.data(), kSensor, encode_sensor(sent, f.bytes.data() + kHeaderBytes), 1, kToPc,
+                      kKey, kMac);
   FrameView v{};
   ASSERT_EQ(parse_frame(f.bytes.data(), f.size, &v), kParsed);
   openr::LinkSensorFrame got{};
@@ -98,7 +100,8 @@ TEST(WireCodec, SensorFrameHealthEventAndCameraChunkRoundTrip) {
   health.report.battery_percent = 55;
   health.report.temperature_c = 41.25;
   health.rejected = 9;
-  f.size = seal_frame(f.bytes.data(), kHealth, encode_health(health, f.bytes.data() + kHeaderBytes), 2, kToPc, kKey, kMac);
+  f.size = seal_frame(f.bytes.data(), kHealth, encode_health(health, f.bytes.data() + kHeaderBytes), 2, kToPc,
+                      kKey, kMac);
   ASSERT_EQ(parse_frame(f.bytes.data(), f.size, &v), kParsed);
   Health h{};
   ASSERT_TRUE(decode_health(v, &h));
@@ -110,8 +113,8 @@ TEST(WireCodec, SensorFrameHealthEventAndCameraChunkRoundTrip) {
 
   std::vector<std::uint8_t> pixels(700, 99);
   CameraChunk chunk{5, 77, 104, 80, 24960 - 700, pixels.data(), 700};
-  f.size = seal_frame(f.bytes.data(), kCameraChunk, encode_camera_chunk(chunk, f.bytes.data() + kHeaderBytes), 3, kToPc,
-                      kKey, kMac);
+  f.size = seal_frame(f.bytes.data(), kCameraChunk, encode_camera_chunk(chunk, f.bytes.data() + kHeaderBytes),
+                      3, kToPc, kKey, kMac);
   ASSERT_EQ(parse_frame(f.bytes.data(), f.size, &v), kParsed);
   CameraChunk c{};
   ASSERT_TRUE(decode_camera_chunk(v, &c));
@@ -119,8 +122,8 @@ TEST(WireCodec, SensorFrameHealthEventAndCameraChunkRoundTrip) {
   EXPECT_EQ(c.offset, 24960u - 700u);
   // A chunk reaching past its image is refused.
   chunk.offset = 24960 - 699;
-  f.size = seal_frame(f.bytes.data(), kCameraChunk, encode_camera_chunk(chunk, f.bytes.data() + kHeaderBytes), 4, kToPc,
-                      kKey, kMac);
+  f.size = seal_frame(f.bytes.data(), kCameraChunk, encode_camera_chunk(chunk, f.bytes.data() + kHeaderBytes),
+                      4, kToPc, kKey, kMac);
   ASSERT_EQ(parse_frame(f.bytes.data(), f.size, &v), kParsed);
   EXPECT_FALSE(decode_camera_chunk(v, &c));
 }
@@ -233,11 +236,12 @@ TEST(Handshake, PcSessionAndTheRobotsComputationsAgree) {
   // The robot's side, with its own HMAC.
   Challenge challenge{};
   for (int i = 0; i < kNonceBytes; ++i) challenge.server_nonce[i] = static_cast<std::uint8_t>(200 + i);
-  handshake_value(kRobotProofLabel, kKey, 32, hello.client_nonce, challenge.server_nonce, kMac, challenge.robot_proof);
+  handshake_value(kRobotProofLabel, kKey, 32, hello.client_nonce, challenge.server_nonce, kMac,
+                  challenge.robot_proof);
   ers7_link::Frame challenge_frame{};
-  const int challenge_size = seal_frame(challenge_frame.data(), kChallenge,
-                                        encode_challenge(challenge, challenge_frame.data() + kHeaderBytes), 0, kToPc,
-                                        nullptr, kMac);
+  const int challenge_size =
+      seal_frame(challenge_frame.data(), kChallenge,
+                 encode_challenge(challenge, challenge_frame.data() + kHeaderBytes), 0, kToPc, nullptr, kMac);
   ASSERT_EQ(parse_frame(challenge_frame.data(), challenge_size, &v), kParsed);
   const int response_size = pc.answer_challenge(v, out);
   ASSERT_GT(response_size, 0);
@@ -254,8 +258,8 @@ TEST(Handshake, PcSessionAndTheRobotsComputationsAgree) {
   ers7_link::PcSession pc2(psk, openssl);
   pc2.hello(out, 8, 2);
   challenge.robot_proof[0] ^= 1;
-  seal_frame(challenge_frame.data(), kChallenge, encode_challenge(challenge, challenge_frame.data() + kHeaderBytes), 0,
-             kToPc, nullptr, kMac);
+  seal_frame(challenge_frame.data(), kChallenge,
+             encode_challenge(challenge, challenge_frame.data() + kHeaderBytes), 0, kToPc, nullptr, kMac);
   ASSERT_EQ(parse_frame(challenge_frame.data(), challenge_size, &v), kParsed);
   EXPECT_EQ(pc2.answer_challenge(v, out), 0);
 }
@@ -269,8 +273,8 @@ TEST(KeyAndConfigText, ParseOrRefuse) {
   EXPECT_EQ(parse_key_text(std::string(130, 'a').c_str(), key), 0) << "too long";
   openr::LinkConfig config = openr::default_link_config();
   char error[96];
-  EXPECT_TRUE(openr::parse_link_config("key = 00112233445566778899aabbccddeeff\ncamera_fps = 5 # slower\n", &config,
-                                       error, sizeof error));
+  EXPECT_TRUE(openr::parse_link_config("key = 00112233445566778899aabbccddeeff\ncamera_fps = 5 # slower\n",
+                                       &config, error, sizeof error));
   EXPECT_EQ(config.key_size, 16);
   EXPECT_EQ(config.camera_fps, 5);
   EXPECT_EQ(config.camera_scale, 2);

@@ -21,14 +21,16 @@ struct MotionMark {
   actions::Action action;
 };
 
-inline openr::LinkConfig link_config_with(const std::vector<std::uint8_t>& key, int camera_fps = 8, int scale = 2) {
+inline openr::LinkConfig link_config_with(const std::vector<std::uint8_t>& key, int camera_fps = 8,
+                                          int scale = 2) {
   openr::LinkConfig config = openr::default_link_config();
   std::copy(key.begin(), key.end(), config.key);
   config.key_size = static_cast<int>(key.size());
   config.camera_fps = camera_fps;
   config.camera_scale = scale;
   for (std::size_t i = 0; i < sizeof config.nonce_seed; ++i) {
-    config.nonce_seed[i] = static_cast<std::uint8_t>(std::chrono::steady_clock::now().time_since_epoch().count() >> (i % 8));
+    config.nonce_seed[i] =
+        static_cast<std::uint8_t>(std::chrono::steady_clock::now().time_since_epoch().count() >> (i % 8));
   }
   return config;
 }

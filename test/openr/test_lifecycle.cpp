@@ -89,7 +89,8 @@ TEST(OpenrStartUp, MotorPowerThenJointGainsInOrderWhileHoldingTheFoundPose) {
   ASSERT_GE(power_on, 0);
   ASSERT_GE(first_buffer, 0);
   long previous_enable = -1;
-  const int order[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17};  // legs first, then head, tail, mouth
+  const int order[] = {0, 1,  2,  3,  4,  5,  6,  7,  8,
+                       9, 10, 11, 12, 13, 14, 15, 16, 17};  // legs first, then head, tail, mouth
   for (const int joint : order) {
     const long set = first_index(runtime, CallKind::kSetJointGain, joint);
     const long enable = first_index(runtime, CallKind::kEnableJointGain, joint);
@@ -97,7 +98,8 @@ TEST(OpenrStartUp, MotorPowerThenJointGainsInOrderWhileHoldingTheFoundPose) {
     ASSERT_GE(enable, 0) << ers7::kJointNames[joint];
     EXPECT_LT(power_on, set) << "motor power before the gains of " << ers7::kJointNames[joint];
     EXPECT_LT(set, enable) << "gain values before enabling " << ers7::kJointNames[joint];
-    EXPECT_LT(first_buffer, enable) << "a holding command is queued before " << ers7::kJointNames[joint] << " engages";
+    EXPECT_LT(first_buffer, enable) << "a holding command is queued before " << ers7::kJointNames[joint]
+                                    << " engages";
     EXPECT_GT(enable, previous_enable) << ers7::kJointNames[joint] << " out of order";
     previous_enable = enable;
   }

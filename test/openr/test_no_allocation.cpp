@@ -16,12 +16,15 @@ TEST(OpenrNoAllocation, SixtySecondsAfterDoStartAllocateNothing) {
   const std::size_t heap_before = mallinfo2().uordblks;
   dog.boot();
   const std::size_t heap_at_start = mallinfo2().uordblks;
-  std::printf("heap fixed by DoInit + DoStart (object, regions, stand-in buffers): %zu bytes; sizeof(KlopfBody) %zu\n",
-              heap_at_start - heap_before, sizeof(KlopfBody));
+  std::printf(
+      "heap fixed by DoInit + DoStart (object, regions, stand-in buffers): %zu bytes; sizeof(KlopfBody) "
+      "%zu\n",
+      heap_at_start - heap_before, sizeof(KlopfBody));
   dog.run_until_running();
 
   test::AllocationScope scope;
-  const actions::Action plan[] = {actions::kForward, actions::kSit, actions::kStand, actions::kBackward, actions::kStop};
+  const actions::Action plan[] = {actions::kForward, actions::kSit, actions::kStand, actions::kBackward,
+                                  actions::kStop};
   openr::LinkSensorFrame frame;
   for (int second = 0; second < 60; ++second) {
     const actions::Action action = plan[second / 4 % 5];

@@ -92,7 +92,8 @@ TEST(OpenrPause, TheChestButtonIsNoticedAndTheDogResumesOnlyThroughPowerUp) {
   // After the pause: motor power off when noticed; after the release: power on, then every gain again.
   const auto& calls = dog.runtime.calls();
   bool off_noticed = false;
-  for (std::size_t i = calls_before_pause; i < calls_at_release; ++i) off_noticed |= calls[i].kind == CallKind::kMotorPowerOff;
+  for (std::size_t i = calls_before_pause; i < calls_at_release; ++i)
+    off_noticed |= calls[i].kind == CallKind::kMotorPowerOff;
   EXPECT_TRUE(off_noticed);
   long power_on = -1;
   int gains_enabled = 0;
@@ -155,7 +156,8 @@ TEST(OpenrFall, AFallIsDetectedAndTheMotorsHalt) {
   ASSERT_LT(dog.torso().rotation[8], 0.5) << "the shove did not tip the dog over";
   EXPECT_EQ(dog.body->state(), openr::kFallen);
   EXPECT_TRUE(dog.body->link().latest_health().fallen);
-  for (int j = 0; j < ers7::kJointCount; ++j) EXPECT_FALSE(dog.runtime.power().gain[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < ers7::kJointCount; ++j)
+    EXPECT_FALSE(dog.runtime.power().gain[static_cast<std::size_t>(j)]);
   drain_events(dog.body->link());
   dog.command(actions::kStand);
   dog.run_s(0.1);

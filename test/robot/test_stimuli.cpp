@@ -44,7 +44,8 @@ TEST(Stimuli, EachTouchReadsOnItsOwnStimulus) {
                             (c.expected == Stimulus::kBackFront || c.expected == Stimulus::kBackMiddle ||
                              c.expected == Stimulus::kBackRear);
       const bool on = i == static_cast<int>(c.expected) || back_too;
-      EXPECT_EQ(s[static_cast<std::size_t>(i)], on ? 1.0 : 0.0) << hal::kStimulusNames[static_cast<std::size_t>(i)];
+      EXPECT_EQ(s[static_cast<std::size_t>(i)], on ? 1.0 : 0.0)
+          << hal::kStimulusNames[static_cast<std::size_t>(i)];
     }
   }
 }

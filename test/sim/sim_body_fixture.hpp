@@ -29,7 +29,10 @@ struct RunningBody {
   }
   double stimulus(hal::Stimulus s) const { return stimuli[static_cast<std::size_t>(s)]; }
   bool was_ever_on(hal::Stimulus s) const { return ever_on[static_cast<std::size_t>(s)]; }
-  void forget() { ever_on = {}; events.clear(); }
+  void forget() {
+    ever_on = {};
+    events.clear();
+  }
   int count(actions::EventKind kind, actions::Action action) const {
     int n = 0;
     for (const auto& e : events) n += e.kind == kind && e.action == action;

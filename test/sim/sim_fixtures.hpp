@@ -25,8 +25,7 @@ inline DogWorldConfig config_for(motion::Motion initial, std::uint64_t seed = 7)
 
 // A dog and its motion generator, stepped together frame by frame.
 struct DrivenDog {
-  explicit DrivenDog(motion::Motion initial, DogWorldConfig config)
-      : generator(initial), world(config) {}
+  explicit DrivenDog(motion::Motion initial, DogWorldConfig config) : generator(initial), world(config) {}
   explicit DrivenDog(motion::Motion initial = motion::kStand) : DrivenDog(initial, config_for(initial)) {}
 
   void frame() {
@@ -67,7 +66,8 @@ namespace klopfdog::sim::testing {
 // A world point in the torso's frame.
 inline Vec3 in_torso_frame(const SensorFrame& frame, Vec3 world) {
   const auto& r = frame.torso.rotation;
-  const Vec3 d{world.x - frame.torso.position.x, world.y - frame.torso.position.y, world.z - frame.torso.position.z};
+  const Vec3 d{world.x - frame.torso.position.x, world.y - frame.torso.position.y,
+               world.z - frame.torso.position.z};
   return {r[0] * d.x + r[3] * d.y + r[6] * d.z, r[1] * d.x + r[4] * d.y + r[7] * d.z,
           r[2] * d.x + r[5] * d.y + r[8] * d.z};
 }

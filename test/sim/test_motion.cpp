@@ -42,7 +42,8 @@ double sweep(Motion from, Motion to) {
     if (frame == 250) generator.request(to);
     generator.next_frame(targets);
     int bad = -1;
-    EXPECT_TRUE(within_limits(targets, &bad)) << motion_name(from) << "->" << motion_name(to) << " joint " << bad;
+    EXPECT_TRUE(within_limits(targets, &bad))
+        << motion_name(from) << "->" << motion_name(to) << " joint " << bad;
     largest = std::max(largest, largest_step(previous, targets));
     std::copy(targets, targets + ers7::kJointCount, previous);
   }

@@ -59,6 +59,7 @@ TEST(SimBodyNoAllocation, ARenderedCameraFrameAllocatesOnlyInsideMesaAndConnecte
   const long allocations = scope.count();
   const int renders = dog.body.ground_truth().renders - renders_before;
   ASSERT_GT(renders, 250);
-  EXPECT_LE(allocations, static_cast<long>(renders) * 45) << allocations << " allocations over " << renders << " renders";
+  EXPECT_LE(allocations, static_cast<long>(renders) * 45)
+      << allocations << " allocations over " << renders << " renders";
   std::printf("allocations per rendered frame: %.1f\n", static_cast<double>(allocations) / renders);
 }

@@ -50,8 +50,8 @@ TEST(SimPosture, StandsSixtySecondsWithoutFalling) {
     least_upright = std::min(least_upright, uprightness(f));
   });
   const SensorFrame& end = dog.world.sensors();
-  std::printf("stand: start height %.3f m, lowest %.3f m, least upright %.4f, moved %.4f m\n", start_height, lowest,
-              least_upright, std::hypot(end.torso.position.x, end.torso.position.y));
+  std::printf("stand: start height %.3f m, lowest %.3f m, least upright %.4f, moved %.4f m\n", start_height,
+              lowest, least_upright, std::hypot(end.torso.position.x, end.torso.position.y));
   EXPECT_GT(start_height, 0.12);
   EXPECT_GT(lowest, start_height - 0.02);
   EXPECT_GT(least_upright, 0.98);

@@ -9,8 +9,8 @@
 namespace klopfdog::sim::testing {
 namespace {
 
-const int kOnThreshold[kTouchSensorCount] = {ers7::kHeadTouchOn, ers7::kBackFrontTouchOn, ers7::kBackMiddleTouchOn,
-                                             ers7::kBackRearTouchOn, 1};
+const int kOnThreshold[kTouchSensorCount] = {ers7::kHeadTouchOn, ers7::kBackFrontTouchOn,
+                                             ers7::kBackMiddleTouchOn, ers7::kBackRearTouchOn, 1};
 
 TEST(SimSensors, EachPressReadsOnItsOwnSensorOnly) {
   DrivenDog dog;
@@ -31,7 +31,8 @@ TEST(SimSensors, EachPressReadsOnItsOwnSensorOnly) {
     EXPECT_GT(f.chest_ir_mm, kChestIrHandThresholdMm) << "pressing " << s << " shows on the chest";
     dog.world.trainer().release(TouchSensor(s));
     dog.run(0.1);
-    for (int other = 0; other < kTouchSensorCount; ++other) EXPECT_EQ(dog.world.sensors().touch_raw[other], 0);
+    for (int other = 0; other < kTouchSensorCount; ++other)
+      EXPECT_EQ(dog.world.sensors().touch_raw[other], 0);
   }
 }
 

@@ -38,8 +38,8 @@ WalkResult walk(motion::Motion direction, double seconds, double step_s = 0.002)
 }
 
 void report(const char* name, const WalkResult& r, double seconds) {
-  std::printf("%s: %.3f m along (%.3f m/s), %.3f m sideways, least upright %.3f, lowest %.3f m\n", name, r.along,
-              r.along / seconds, r.sideways, r.least_upright, r.lowest);
+  std::printf("%s: %.3f m along (%.3f m/s), %.3f m sideways, least upright %.3f, lowest %.3f m\n", name,
+              r.along, r.along / seconds, r.sideways, r.least_upright, r.lowest);
 }
 
 TEST(SimWalk, ForwardTenSecondsGoesAMetreStraightAndUpright) {

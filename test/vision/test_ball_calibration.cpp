@@ -25,7 +25,8 @@ CameraScene ball_scene(double light_level) {
   return scene;
 }
 
-void expect_found_where_projected(const cv::Mat& frame, const BallColourRange& range, const CameraScene& scene) {
+void expect_found_where_projected(const cv::Mat& frame, const BallColourRange& range,
+                                  const CameraScene& scene) {
   BallDetector detector(range);
   const auto ball = detector.detect(frame);
   const auto expected = klopfdog::sim::project_to_image(scene, scene.ball.centre);
@@ -80,7 +81,8 @@ TEST(BallCalibration, RefusesAFrameWithNoBall) {
   for (double light : kLightLevels) {
     CameraScene scene = ball_scene(light);
     scene.ball.visible = false;
-    EXPECT_THROW(calibrate_ball_colour(renderer.render(scene).clone()), CalibrationError) << "light level " << light;
+    EXPECT_THROW(calibrate_ball_colour(renderer.render(scene).clone()), CalibrationError)
+        << "light level " << light;
   }
   EXPECT_THROW(calibrate_ball_colour(cv::Mat()), CalibrationError);
 }

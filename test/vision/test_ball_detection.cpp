@@ -27,17 +27,20 @@ BallObservation render_and_detect(const CameraScene& scene) {
 }  // namespace
 
 TEST(BallDetection, FindsTheBallWithinThreePixelsOfItsProjection) {
-  const Placement placements[] = {{0.25, 0, 0},    {0.25, 15, -10}, {0.25, -15, 10}, {0.5, 0, 0},    {0.5, 22, 14},
-                                  {0.5, -22, -14}, {0.5, 20, -15},  {1.0, 0, 0},     {1.0, -25, 18}, {1.0, 25, -18},
-                                  {2.0, 0, 0},     {2.0, 10, 5},    {2.0, -26, -8}};
+  const Placement placements[] = {{0.25, 0, 0},   {0.25, 15, -10}, {0.25, -15, 10}, {0.5, 0, 0},
+                                  {0.5, 22, 14},  {0.5, -22, -14}, {0.5, 20, -15},  {1.0, 0, 0},
+                                  {1.0, -25, 18}, {1.0, 25, -18},  {2.0, 0, 0},     {2.0, 10, 5},
+                                  {2.0, -26, -8}};
   for (const Placement& where : placements) {
     CameraScene scene = klopfdog::test::level_camera_scene();
-    scene.ball.centre = klopfdog::test::in_front_of_level_camera(scene, where.distance, where.right_deg, where.up_deg);
+    scene.ball.centre =
+        klopfdog::test::in_front_of_level_camera(scene, where.distance, where.right_deg, where.up_deg);
     const auto expected = klopfdog::sim::project_to_image(scene, scene.ball.centre);
     ASSERT_TRUE(expected);
     const BallObservation ball = render_and_detect(scene);
-    SCOPED_TRACE(testing::Message() << "ball at " << where.distance << " m, " << where.right_deg << " deg right, "
-                                    << where.up_deg << " deg up, projected to " << *expected);
+    SCOPED_TRACE(testing::Message() << "ball at " << where.distance << " m, " << where.right_deg
+                                    << " deg right, " << where.up_deg << " deg up, projected to "
+                                    << *expected);
     ASSERT_TRUE(ball.seen);
     EXPECT_NEAR(ball.pixel_x, expected->x, 3.0);
     EXPECT_NEAR(ball.pixel_y, expected->y, 3.0);
@@ -66,10 +69,12 @@ TEST(BallDetection, ImageCoordinatesPutTheTopLeftAtTheOrigin) {
 }
 
 TEST(BallDetection, ABallOutOfViewIsNotSeen) {
-  const Placement outside[] = {{0.5, 40, 0}, {0.5, -40, 0}, {0.5, 0, 35}, {1.0, 0, -30}, {0.5, 180, 0}, {0.5, 90, 0}};
+  const Placement outside[] = {{0.5, 40, 0},  {0.5, -40, 0}, {0.5, 0, 35},
+                               {1.0, 0, -30}, {0.5, 180, 0}, {0.5, 90, 0}};
   for (const Placement& where : outside) {
     CameraScene scene = klopfdog::test::level_camera_scene();
-    scene.ball.centre = klopfdog::test::in_front_of_level_camera(scene, where.distance, where.right_deg, where.up_deg);
+    scene.ball.centre =
+        klopfdog::test::in_front_of_level_camera(scene, where.distance, where.right_deg, where.up_deg);
     if (where.right_deg >= 90) {  // behind or beside the camera
       const double yaw = klopfdog::test::degrees_to_radians(where.right_deg);
       scene.ball.centre = {0.5 * std::cos(yaw), -0.5 * std::sin(yaw), 0.5};

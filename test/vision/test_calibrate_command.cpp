@@ -18,7 +18,8 @@ struct CommandRun {
 };
 
 CommandRun run_calibrate_ball(const std::string& arguments) {
-  const std::string command = std::string(KLOPFDOG_BIN_DIR) + "/klopfdog calibrate-ball " + arguments + " 2>&1";
+  const std::string command =
+      std::string(KLOPFDOG_BIN_DIR) + "/klopfdog calibrate-ball " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   CommandRun result{-1, ""};
   char buffer[256];

@@ -38,8 +38,10 @@ SceneVector random_ball_centre(const CameraScene& scene, double radius, std::mt1
   const double across = -20.0 + 40.0 * unit(random);
   const double sign = unit(random) < 0.5 ? -1.0 : 1.0;
   // Direction in camera terms, then into the world through the camera's frame.
-  const double right = std::tan(klopfdog::test::degrees_to_radians(horizontal_edge ? sign * edge : across * 0.5));
-  const double up = std::tan(klopfdog::test::degrees_to_radians(horizontal_edge ? across * 0.5 : sign * edge));
+  const double right =
+      std::tan(klopfdog::test::degrees_to_radians(horizontal_edge ? sign * edge : across * 0.5));
+  const double up =
+      std::tan(klopfdog::test::degrees_to_radians(horizontal_edge ? across * 0.5 : sign * edge));
   const SceneVector& f = scene.camera.forward;
   const SceneVector& u = scene.camera.up;
   const SceneVector r{f.y * u.z - f.z * u.y, f.z * u.x - f.x * u.z, f.x * u.y - f.y * u.x};
@@ -68,7 +70,8 @@ TEST(FrustumSkip, NeverSkipsAFrameThatShowsTheBall) {
       continue;
     }
     ++skipped;
-    ASSERT_EQ(cv::countNonZero(detector.last_mask()), 0) << "pose " << pose << ": the skip rule hid a visible ball";
+    ASSERT_EQ(cv::countNonZero(detector.last_mask()), 0)
+        << "pose " << pose << ": the skip rule hid a visible ball";
     ASSERT_FALSE(ball.seen);
   }
   // The test means something only if both kinds of frame occur often.
@@ -99,7 +102,8 @@ TEST(BallRegion, RegionRenderAndDetectionGiveTheFullFramesAnswer) {
       const auto& e = scene.camera.position;
       const auto& b = scene.ball.centre;
       const double t = 0.3 + 0.4 * unit(random);
-      box.centre = {e.x + t * (b.x - e.x) + 0.03 * (unit(random) - 0.5), e.y + t * (b.y - e.y), e.z + t * (b.z - e.z)};
+      box.centre = {e.x + t * (b.x - e.x) + 0.03 * (unit(random) - 0.5), e.y + t * (b.y - e.y),
+                    e.z + t * (b.z - e.z)};
       box.half_extents = {0.02, 0.02, 0.02};
       scene.boxes.push_back(box);
     }
@@ -116,7 +120,8 @@ TEST(BallRegion, RegionRenderAndDetectionGiveTheFullFramesAnswer) {
     ASSERT_EQ(part.pixel_y, full.pixel_y) << "pose " << pose;
     ASSERT_EQ(part.area, full.area) << "pose " << pose;
     seen += full.seen;
-    partial += full.seen && (region->x == 0 || region->y == 0 || region->br().x == 208 || region->br().y == 160);
+    partial +=
+        full.seen && (region->x == 0 || region->y == 0 || region->br().x == 208 || region->br().y == 160);
   }
   EXPECT_GT(seen, kPoses / 10) << "the test means something only if balls are often seen";
   EXPECT_GT(partial, 10) << "and often cut by the image's edge";
@@ -147,13 +152,15 @@ TEST(FrustumSkip, AHiddenBallIsSkippedAndABallAheadIsNot) {
 
 TEST(ProjectToImage, TheOpticalAxisHitsTheImageCentreAndTheEdgesTheFieldOfView) {
   const CameraScene scene = klopfdog::test::level_camera_scene();
-  const auto centre = klopfdog::sim::project_to_image(scene, klopfdog::test::in_front_of_level_camera(scene, 1, 0, 0));
+  const auto centre =
+      klopfdog::sim::project_to_image(scene, klopfdog::test::in_front_of_level_camera(scene, 1, 0, 0));
   ASSERT_TRUE(centre);
   EXPECT_NEAR(centre->x, 103.5, 1e-9);
   EXPECT_NEAR(centre->y, 79.5, 1e-9);
   // A point on the right edge of the horizontal field of view lands on the image's right border.
   const double half = 56.9 / 2;
-  const auto right = klopfdog::sim::project_to_image(scene, {1.0, -std::tan(klopfdog::test::degrees_to_radians(half)), 0.5});
+  const auto right =
+      klopfdog::sim::project_to_image(scene, {1.0, -std::tan(klopfdog::test::degrees_to_radians(half)), 0.5});
   EXPECT_NEAR(right->x, 207.5, 1e-9);
   EXPECT_FALSE(klopfdog::sim::project_to_image(scene, {-1.0, 0.0, 0.5}));
 }

@@ -18,7 +18,8 @@ constexpr int kFrames = 60;
 
 klopfdog::sim::CameraScene scene_for_frame(int frame, bool with_ball) {
   klopfdog::sim::CameraScene scene = klopfdog::test::level_camera_scene();
-  scene.ball.centre = klopfdog::test::in_front_of_level_camera(scene, 0.4 + 0.01 * frame, frame % 20 - 10.0, -5.0);
+  scene.ball.centre =
+      klopfdog::test::in_front_of_level_camera(scene, 0.4 + 0.01 * frame, frame % 20 - 10.0, -5.0);
   scene.ball.visible = with_ball;
   scene.light_level = 0.8 + 0.005 * frame;
   scene.camera.forward = {1.0, 0.002 * frame, -0.1};
@@ -98,14 +99,16 @@ TEST(VisionNoAllocation, DetectingABallAllocatesOnlyInsideConnectedComponents) {
   const cv::Mat mask = detector.last_mask().clone();
   cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   AllocationScope labelling_only;
-  for (int i = 0; i < kFrames; ++i) cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  for (int i = 0; i < kFrames; ++i)
+    cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   const long by_labelling = labelling_only.count();
 
   // OpenCV's thread pool, which the labelling runs on, allocates now and then when a
   // worker thread first takes a stripe: a few blocks either way over the whole run.
   EXPECT_NEAR(by_detect, by_labelling, 6) << "detect() allocates beyond cv::connectedComponentsWithStats";
   RecordProperty("allocations_per_detect", static_cast<int>(by_detect / kFrames));
-  std::printf("allocations per detect with a ball: %ld (all in cv::connectedComponentsWithStats)\n", by_detect / kFrames);
+  std::printf("allocations per detect with a ball: %ld (all in cv::connectedComponentsWithStats)\n",
+              by_detect / kFrames);
 }
 
 TEST(VisionNoAllocation, ConvertingYCrCbPlanesAllocatesNothingAfterWarmUp) {
@@ -115,6 +118,7 @@ TEST(VisionNoAllocation, ConvertingYCrCbPlanesAllocatesNothingAfterWarmUp) {
   cv::split(ycrcb, planes);
   klopfdog::vision::ycrcb_planes_to_bgr(planes[0], planes[1], planes[2], bgr, scratch);
   AllocationScope scope;
-  for (int i = 0; i < kFrames; ++i) klopfdog::vision::ycrcb_planes_to_bgr(planes[0], planes[1], planes[2], bgr, scratch);
+  for (int i = 0; i < kFrames; ++i)
+    klopfdog::vision::ycrcb_planes_to_bgr(planes[0], planes[1], planes[2], bgr, scratch);
   EXPECT_EQ(scope.count(), 0);
 }

@@ -25,7 +25,8 @@ void expect_same_answer_from_planes(cv::Size size) {
       klopfdog::vision::ycrcb_planes_to_bgr(planes[0], planes[1], planes[2], bgr_again, scratch);
       const auto expected = from_bgr.detect(bgr);
       const auto ball = from_planes.detect(bgr_again);
-      SCOPED_TRACE(testing::Message() << size << ", ball at " << distance << " m, " << right_deg << " deg right");
+      SCOPED_TRACE(testing::Message()
+                   << size << ", ball at " << distance << " m, " << right_deg << " deg right");
       ASSERT_TRUE(expected.seen);
       ASSERT_EQ(ball.seen, expected.seen);
       // The round trip through YCrCb rounds each channel, which may move a rim pixel across the threshold.

@@ -17,9 +17,12 @@ std::string default_key_file() {
 
 std::int8_t lcm_state(ers7_link::LinkState state) {
   switch (state) {
-    case ers7_link::LinkState::kUp: return lcmt_link_health::STATE_UP;
-    case ers7_link::LinkState::kDown: return lcmt_link_health::STATE_DOWN;
-    default: return lcmt_link_health::STATE_CONNECTING;
+    case ers7_link::LinkState::kUp:
+      return lcmt_link_health::STATE_UP;
+    case ers7_link::LinkState::kDown:
+      return lcmt_link_health::STATE_DOWN;
+    default:
+      return lcmt_link_health::STATE_CONNECTING;
   }
 }
 
@@ -41,14 +44,16 @@ ers7_link::Ers7BodyConfig parse_ers7_options(cli::Arguments& args) {
   }
   config.camera_fps = std::stoi(args.option("camera-fps", "8"));
   config.camera_scale = std::stoi(args.option("camera-scale", "2"));
-  if (config.camera_fps < 0 || config.camera_fps > ers7::kCameraFps) throw cli::UsageError("--camera-fps must be 0..30");
+  if (config.camera_fps < 0 || config.camera_fps > ers7::kCameraFps)
+    throw cli::UsageError("--camera-fps must be 0..30");
   if (config.camera_scale != 1 && config.camera_scale != 2 && config.camera_scale != 4) {
     throw cli::UsageError("--camera-scale must be 1, 2 or 4");
   }
   return config;
 }
 
-Ers7Backend::Ers7Backend(ers7_link::Ers7BodyConfig config, bridge::Transport& transport, const std::string& dog)
+Ers7Backend::Ers7Backend(ers7_link::Ers7BodyConfig config, bridge::Transport& transport,
+                         const std::string& dog)
     : robot_(config.host + ":" + std::to_string(config.port)),
       body_(std::move(config)),
       channels_(dog),
@@ -59,7 +64,8 @@ Ers7Backend::Ers7Backend(ers7_link::Ers7BodyConfig config, bridge::Transport& tr
 }
 
 void Ers7Backend::annotate(const lcmt_trainer_command& command) {
-  std::fprintf(stderr, "klopfdog body: trainer annotation (the real dog has no simulated hands): kind %d %s\n",
+  std::fprintf(stderr,
+               "klopfdog body: trainer annotation (the real dog has no simulated hands): kind %d %s\n",
                command.kind, command.sensor.c_str());
 }
 
@@ -80,7 +86,8 @@ void Ers7Backend::publish_link_health(std::int64_t utime) {
   message_.reconnects = health.reconnects;
   message_.rejected = health.rejected();
   message_.robot_rejected = health.robot_rejected;
-  message_.receive_bytes_per_s = seconds > 0 ? static_cast<double>(health.bytes_received - last_bytes_) / seconds : 0.0;
+  message_.receive_bytes_per_s =
+      seconds > 0 ? static_cast<double>(health.bytes_received - last_bytes_) / seconds : 0.0;
   message_.battery_percent = health.robot_battery_percent;
   message_.temperature_c = health.robot_temperature_c;
   message_.battery_low = health.robot_battery_low;
@@ -90,8 +97,9 @@ void Ers7Backend::publish_link_health(std::int64_t utime) {
   message_.text = health.last_problem;
   publisher_.publish(channels_.link_health, message_);
   if (health.state != last_state_) {
-    std::fprintf(stderr, "klopfdog body: link to %s %s%s%s\n", robot_.c_str(), ers7_link::link_state_name(health.state),
-                 health.last_problem.empty() ? "" : ": ", health.last_problem.c_str());
+    std::fprintf(stderr, "klopfdog body: link to %s %s%s%s\n", robot_.c_str(),
+                 ers7_link::link_state_name(health.state), health.last_problem.empty() ? "" : ": ",
+                 health.last_problem.c_str());
   }
   last_state_ = health.state;
   last_bytes_ = health.bytes_received;

@@ -17,10 +17,12 @@
 namespace klopfdog::body {
 
 inline constexpr const char* kErs7Usage =
-    "       klopfdog body --backend ers7 --robot HOST[:PORT] [--key-file F] [--camera-fps N] [--camera-scale 1|2|4]\n"
+    "       klopfdog body --backend ers7 --robot HOST[:PORT] [--key-file F] [--camera-fps N] [--camera-scale "
+    "1|2|4]\n"
     "                     [--seconds S] [--dog NAME] [--lcm-url URL] [--calibration FILE]\n"
     "  --robot       the dog's address (port 59100 unless given)\n"
-    "  --key-file    the link's pre-shared key, hex (default: $KLOPFDOG_LINK_KEY_FILE or ~/.klopfdog/link.key)\n"
+    "  --key-file    the link's pre-shared key, hex (default: $KLOPFDOG_LINK_KEY_FILE or "
+    "~/.klopfdog/link.key)\n"
     "  --camera-fps  camera images a second to ask for (default 8; 0: none)\n"
     "  --camera-scale 2 (default): the 104 x 80 layer; 1: 208 x 160; 4: 52 x 40\n";
 

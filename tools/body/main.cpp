@@ -28,7 +28,8 @@ using namespace klopfdog;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
-    "usage: klopfdog body --backend sim [--pace fast|lockstep|wall] [--seconds S] [--dog NAME] [--lcm-url URL]\n"
+    "usage: klopfdog body --backend sim [--pace fast|lockstep|wall] [--seconds S] [--dog NAME] [--lcm-url "
+    "URL]\n"
     "                     [--calibration FILE] [--seed N] [--lie] [--no-camera]\n"
     "\n"
     "  --pace       fast: run ahead of the wall clock without waiting for the brain;\n"
@@ -67,8 +68,9 @@ Options parse(cli::Arguments& args) {
   Options o;
   const auto backend = args.option("backend", "");
   if (backend != "sim" && backend != "ers7") {
-    throw cli::UsageError(backend.empty() ? "give --backend sim or --backend ers7"
-                                          : "backend '" + backend + "' is not available here (known: sim, ers7)");
+    throw cli::UsageError(backend.empty()
+                              ? "give --backend sim or --backend ers7"
+                              : "backend '" + backend + "' is not available here (known: sim, ers7)");
   }
   o.ers7 = backend == "ers7";
   if (o.ers7) o.robot = body::parse_ers7_options(args);
@@ -88,8 +90,10 @@ Options parse(cli::Arguments& args) {
 // The trainer's hands obey TRAINER_COMMAND.
 void obey_trainer(sim::Trainer& hands, const lcmt_trainer_command& command) {
   static const std::pair<const char*, sim::TouchSensor> sensors[] = {
-      {"head", sim::TouchSensor::kHead},           {"back_front", sim::TouchSensor::kBackFront},
-      {"back_middle", sim::TouchSensor::kBackMiddle}, {"back_rear", sim::TouchSensor::kBackRear},
+      {"head", sim::TouchSensor::kHead},
+      {"back_front", sim::TouchSensor::kBackFront},
+      {"back_middle", sim::TouchSensor::kBackMiddle},
+      {"back_rear", sim::TouchSensor::kBackRear},
       {"chin", sim::TouchSensor::kChin}};
   const sim::Vec3 at{command.ball_position[0], command.ball_position[1], command.ball_position[2]};
   switch (command.kind) {
@@ -97,26 +101,44 @@ void obey_trainer(sim::Trainer& hands, const lcmt_trainer_command& command) {
     case lcmt_trainer_command::KIND_RELEASE:
       for (const auto& [name, sensor] : sensors) {
         if (command.sensor != name) continue;
-        if (command.kind == lcmt_trainer_command::KIND_PRESS) hands.press(sensor);
-        else hands.release(sensor);
+        if (command.kind == lcmt_trainer_command::KIND_PRESS)
+          hands.press(sensor);
+        else
+          hands.release(sensor);
       }
       break;
-    case lcmt_trainer_command::KIND_HAND_AT_CHEST: hands.hold_hand_at_chest(); break;
-    case lcmt_trainer_command::KIND_HAND_AWAY: hands.remove_hand(); break;
-    case lcmt_trainer_command::KIND_SHOW_BALL: hands.show_ball_at(at); break;
-    case lcmt_trainer_command::KIND_MOVE_BALL: hands.move_ball(at); break;
-    case lcmt_trainer_command::KIND_HIDE_BALL: hands.hide_ball(); break;
-    default: break;  // validation refuses unknown kinds before they get here
+    case lcmt_trainer_command::KIND_HAND_AT_CHEST:
+      hands.hold_hand_at_chest();
+      break;
+    case lcmt_trainer_command::KIND_HAND_AWAY:
+      hands.remove_hand();
+      break;
+    case lcmt_trainer_command::KIND_SHOW_BALL:
+      hands.show_ball_at(at);
+      break;
+    case lcmt_trainer_command::KIND_MOVE_BALL:
+      hands.move_ball(at);
+      break;
+    case lcmt_trainer_command::KIND_HIDE_BALL:
+      hands.hide_ball();
+      break;
+    default:
+      break;  // validation refuses unknown kinds before they get here
   }
 }
 
 std::int8_t heartbeat_state(hal::Health health) {
   switch (health) {
-    case hal::Health::kRunning: return lcmt_heartbeat::STATE_RUNNING;
-    case hal::Health::kStopped: return lcmt_heartbeat::STATE_STOPPED;
-    case hal::Health::kFault: return lcmt_heartbeat::STATE_FAULT;
-    case hal::Health::kShutDown: return lcmt_heartbeat::STATE_SHUTTING_DOWN;
-    default: return lcmt_heartbeat::STATE_STARTING;
+    case hal::Health::kRunning:
+      return lcmt_heartbeat::STATE_RUNNING;
+    case hal::Health::kStopped:
+      return lcmt_heartbeat::STATE_STOPPED;
+    case hal::Health::kFault:
+      return lcmt_heartbeat::STATE_FAULT;
+    case hal::Health::kShutDown:
+      return lcmt_heartbeat::STATE_SHUTTING_DOWN;
+    default:
+      return lcmt_heartbeat::STATE_STARTING;
   }
 }
 
@@ -124,7 +146,7 @@ std::int8_t heartbeat_state(hal::Health health) {
 struct Backend {
   hal::Body& body;
   std::function<void(const lcmt_trainer_command&)> trainer;
-  std::function<double()> time_s;  // the body's clock, for --seconds
+  std::function<double()> time_s;     // the body's clock, for --seconds
   body::Ers7Backend* ers7 = nullptr;  // the real dog: paced by its frames, with link health
 };
 
@@ -192,17 +214,22 @@ class BodyProcess {
   void pace(Clock::time_point start, long long frames) {
     if (backend_.ers7) {  // the dog's own 32 ms clock paces it
       const auto deadline = Clock::now() + std::chrono::milliseconds(40);
-      while (!stop_requested && !backend_.ers7->body().frame_waiting() && Clock::now() < deadline) link_.handle(1);
+      while (!stop_requested && !backend_.ers7->body().frame_waiting() && Clock::now() < deadline)
+        link_.handle(1);
       return;
     }
     switch (options_.pace) {
-      case Pace::kFast: link_.handle(0); break;
+      case Pace::kFast:
+        link_.handle(0);
+        break;
       case Pace::kLockstep:
         // A silent brain must not freeze the body: keep simulating (at about the
         // wall clock) so that the watchdog can act and a restarted brain can join.
         if (!link_.wait_for_ack(kLockstepWait)) wait_until(start + frames * std::chrono::milliseconds(32));
         break;
-      case Pace::kWall: wait_until(start + frames * std::chrono::milliseconds(ers7::kSensorUpdateMs)); break;
+      case Pace::kWall:
+        wait_until(start + frames * std::chrono::milliseconds(ers7::kSensorUpdateMs));
+        break;
     }
   }
 
@@ -216,7 +243,8 @@ class BodyProcess {
   void publish_heartbeat(const char* text, std::int8_t state = -1) {
     const std::int8_t watchdog =
         watchdog_tripped_ ? lcmt_heartbeat::WATCHDOG_TRIPPED : lcmt_heartbeat::WATCHDOG_OK;
-    link_.publish_heartbeat(frame_.utime, state >= 0 ? state : heartbeat_state(body_.health()), watchdog, text);
+    link_.publish_heartbeat(frame_.utime, state >= 0 ? state : heartbeat_state(body_.health()), watchdog,
+                            text);
     next_heartbeat_ = Clock::now() + kHeartbeatEvery;
   }
 
@@ -248,9 +276,9 @@ int main(int argc, char** argv) {
     if (options.ers7) {
       ers7 = std::make_unique<body::Ers7Backend>(options.robot, transport, options.dog);
       const auto started = Clock::now();
-      backend.reset(new Backend{ers7->body(), [&](const lcmt_trainer_command& c) { ers7->annotate(c); },
-                                [started] { return std::chrono::duration<double>(Clock::now() - started).count(); },
-                                ers7.get()});
+      backend.reset(new Backend{
+          ers7->body(), [&](const lcmt_trainer_command& c) { ers7->annotate(c); },
+          [started] { return std::chrono::duration<double>(Clock::now() - started).count(); }, ers7.get()});
     } else {
       sim::SimBodyConfig config;
       config.world.seed = options.seed;
@@ -259,7 +287,8 @@ int main(int argc, char** argv) {
       if (options.lie) config.initial_motion = motion::kLie;
       sim_body = std::make_unique<sim::SimBody>(config);
       sim::SimBody& sim = *sim_body;
-      backend.reset(new Backend{sim, [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); },
+      backend.reset(new Backend{sim,
+                                [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); },
                                 [&sim] { return sim.ground_truth().time_s; }});
     }
     hal::Body& body = backend->body;

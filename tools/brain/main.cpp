@@ -5,8 +5,8 @@
 //   klopfdog brain --config BRAIN.yaml [--weights FILE] [--save-every S] [--dog NAME] [--lcm-url URL]
 //   klopfdog brain --config BRAIN.yaml --replay LOG [--check] [--weights FILE] [--dog NAME]
 //   klopfdog brain --study-sets SETS.yaml [--dog NAME] [--lcm-url URL]     (swaps sets on BRAIN_SELECT)
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -26,12 +26,14 @@ namespace {
 using namespace klopfdog;
 
 constexpr const char* kUsage =
-    "usage: klopfdog brain --config BRAIN.yaml [--weights FILE] [--save-every S] [--dog NAME] [--lcm-url URL]\n"
+    "usage: klopfdog brain --config BRAIN.yaml [--weights FILE] [--save-every S] [--dog NAME] [--lcm-url "
+    "URL]\n"
     "       klopfdog brain --config BRAIN.yaml --replay LOG [--check] [--weights FILE] [--dog NAME]\n"
     "       klopfdog brain --study-sets SETS.yaml [--replay LOG [--check]] [--dog NAME] [--lcm-url URL]\n"
     "\n"
     "  --study-sets F   a study brain: installs the behaviour sets of F (config/study-sets.yaml) when the\n"
-    "                   experimenter's console asks on BRAIN_SELECT, each afresh (docs/study.md); no --weights\n"
+    "                   experimenter's console asks on BRAIN_SELECT, each afresh (docs/study.md); no "
+    "--weights\n"
     "  --weights FILE   read at start when it exists (a bad file is refused), written every --save-every\n"
     "                   seconds of message time and at exit\n"
     "  --save-every S   seconds of message time between saves (default 60; 0 saves at exit only)\n"
@@ -83,10 +85,14 @@ core::StudySets load_study_sets_for_body(const std::string& path) {
 class LiveBrain {
  public:
   LiveBrain(const core::BrainConfig* config, const core::StudySets* sets, bridge::BrainSink& sink) {
-    if (sets) study_.emplace(*sets, sink);
-    else single_.emplace(*config, sink);
+    if (sets)
+      study_.emplace(*sets, sink);
+    else
+      single_.emplace(*config, sink);
   }
-  void on_frame(const lcmt_sensor_frame& frame) noexcept { study_ ? study_->on_frame(frame) : single_->on_frame(frame); }
+  void on_frame(const lcmt_sensor_frame& frame) noexcept {
+    study_ ? study_->on_frame(frame) : single_->on_frame(frame);
+  }
   bridge::BrainNode& active() noexcept { return study_ ? study_->active() : *single_; }
   bridge::StudyBrain* study() noexcept { return study_ ? &*study_ : nullptr; }
 
@@ -139,7 +145,9 @@ int replay(const Options& options, const core::BrainConfig* config, const core::
   if (!options.check) return cli::kExitOk;
   const auto difference = bridge::compare_brain_states(result);
   if (!difference.empty()) {
-    std::fprintf(stderr, "klopfdog brain --replay: %s (the log holds %lld sensor frames, %lld dropped, and %zu brain states)\n",
+    std::fprintf(stderr,
+                 "klopfdog brain --replay: %s (the log holds %lld sensor frames, %lld dropped, and %zu brain "
+                 "states)\n",
                  difference.c_str(), result.frames, result.frames_dropped, result.recorded.size());
     return cli::kExitFailure;
   }
@@ -188,17 +196,18 @@ int run_live(const Options& options, const core::BrainConfig* config, const core
         [&, study](const lcmt_brain_select& request) {
           const auto& answer = study->select(request);
           publisher.publish(channels.brain_installed, answer);
-          std::fprintf(stderr, "klopfdog brain: request %lld: %s %s %s%s%s\n", static_cast<long long>(request.request),
+          std::fprintf(stderr, "klopfdog brain: request %lld: %s %s %s%s%s\n",
+                       static_cast<long long>(request.request),
                        answer.accepted ? "installed" : "refused, runs on with", answer.set.c_str(),
-                       answer.action.empty() ? "training" : answer.action.c_str(), answer.accepted ? "" : ": ",
-                       answer.reason.c_str());
+                       answer.action.empty() ? "training" : answer.action.c_str(),
+                       answer.accepted ? "" : ": ", answer.reason.c_str());
         },
         [&](const char* why) { problem = why; }, "klopfdog brain");
     publisher.publish(channels.brain_installed, study->announcement());
   }
-  std::fprintf(stderr, "klopfdog brain: listening on %s (%s), %d inputs, %d actions%s\n", transport.url().c_str(),
-               channels.sensor_frame.c_str(), brain.network().inputs(), brain.network().neurons(),
-               sets ? ", study sets on BRAIN_SELECT" : "");
+  std::fprintf(stderr, "klopfdog brain: listening on %s (%s), %d inputs, %d actions%s\n",
+               transport.url().c_str(), channels.sensor_frame.c_str(), brain.network().inputs(),
+               brain.network().neurons(), sets ? ", study sets on BRAIN_SELECT" : "");
   send_heartbeat(lcmt_heartbeat::STATE_STARTING);
   while (!stop_requested) {
     if (transport.handle(static_cast<int>(kIdleHeartbeat.count())) < 0) {
@@ -207,12 +216,15 @@ int run_live(const Options& options, const core::BrainConfig* config, const core
       saver.save(brain.network());
       return cli::kExitFailure;
     }
-    if (std::chrono::steady_clock::now() - last_heartbeat >= kIdleHeartbeat) send_heartbeat(lcmt_heartbeat::STATE_RUNNING);
+    if (std::chrono::steady_clock::now() - last_heartbeat >= kIdleHeartbeat)
+      send_heartbeat(lcmt_heartbeat::STATE_RUNNING);
   }
   send_heartbeat(lcmt_heartbeat::STATE_SHUTTING_DOWN);
   const bool saved = saver.save(brain.network());
   std::fprintf(stderr, "klopfdog brain: stopped after %lld steps%s\n", live.active().steps(),
-               options.weights_path.empty() ? "" : saved ? ", weights saved" : ", weights NOT saved");
+               options.weights_path.empty() ? ""
+               : saved                      ? ", weights saved"
+                                            : ", weights NOT saved");
   return saved ? cli::kExitOk : cli::kExitFailure;
 }
 
@@ -234,7 +246,8 @@ Options parse(cli::Arguments& args) {
   if (!options.study_sets_path.empty() && !options.weights_path.empty())
     throw cli::UsageError("--weights does not go with --study-sets: every installed set starts afresh");
   if (options.save_every_s < 0) throw cli::UsageError("--save-every must be >= 0");
-  if (!bridge::valid_dog_name(options.dog)) throw cli::UsageError("bad --dog name: use 1 to 32 of A-Z a-z 0-9 _ -");
+  if (!bridge::valid_dog_name(options.dog))
+    throw cli::UsageError("bad --dog name: use 1 to 32 of A-Z a-z 0-9 _ -");
   return options;
 }
 
@@ -252,9 +265,12 @@ int main(int argc, char** argv) {
       return cli::kExitOk;
     }
     options = parse(args);
-    if (!options.study_sets_path.empty()) sets = load_study_sets_for_body(options.study_sets_path);
-    else config = load_config_for_body(options.config_path);
-    if (!options.weights_path.empty() && options.replay_log.empty() && std::filesystem::exists(options.weights_path)) {
+    if (!options.study_sets_path.empty())
+      sets = load_study_sets_for_body(options.study_sets_path);
+    else
+      config = load_config_for_body(options.config_path);
+    if (!options.weights_path.empty() && options.replay_log.empty() &&
+        std::filesystem::exists(options.weights_path)) {
       core::Network check(*config);  // refuse a bad file now, with exit 2, before anything runs
       core::load_weights(check, *config, options.weights_path);
       start_from_weights = true;
@@ -273,7 +289,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
-    if (!options.replay_log.empty()) return replay(options, config ? &*config : nullptr, sets ? &*sets : nullptr);
+    if (!options.replay_log.empty())
+      return replay(options, config ? &*config : nullptr, sets ? &*sets : nullptr);
     return run_live(options, config ? &*config : nullptr, sets ? &*sets : nullptr, start_from_weights);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "klopfdog brain: %s\n", error.what());

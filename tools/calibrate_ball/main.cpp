@@ -18,7 +18,8 @@ std::optional<cv::Rect> parse_region(const std::string& text) {
   if (text.empty()) return std::nullopt;
   cv::Rect region;
   char tail = 0;
-  if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &region.x, &region.y, &region.width, &region.height, &tail) != 4 ||
+  if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &region.x, &region.y, &region.width, &region.height,
+                  &tail) != 4 ||
       region.width <= 0 || region.height <= 0)
     throw klopfdog::cli::UsageError("--region must be X,Y,W,H with a positive width and height");
   return region;

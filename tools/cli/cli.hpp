@@ -14,9 +14,9 @@ inline constexpr int kExitBadInput = 2;  // a bad config, CSV or argument: nothi
 class Arguments {
  public:
   Arguments(int argc, char** argv);
-  bool flag(const std::string& name);                         // --name
+  bool flag(const std::string& name);                                        // --name
   std::string option(const std::string& name, const std::string& fallback);  // --name VALUE
-  std::vector<std::string> positional();                      // what is left, in order; unknown --flags fail
+  std::vector<std::string> positional();  // what is left, in order; unknown --flags fail
   const std::string& program() const { return program_; }
 
  private:

@@ -26,7 +26,9 @@ struct Press {
 class Trainee {
  public:
   explicit Trainee(const core::BrainConfig& config)
-      : config_(config), network_(config), sampler_(config.period_ms, static_cast<int>(config.inputs.size())),
+      : config_(config),
+        network_(config),
+        sampler_(config.period_ms, static_cast<int>(config.inputs.size())),
         stimuli_(config.inputs.size()) {}
 
   // Lets time pass with these presses (times relative to now); returns the actions selected.
@@ -36,7 +38,8 @@ class Trainee {
     for (; now_ < start + duration_us; now_ += kSensorUpdateUs) {
       for (auto& s : stimuli_) s = 0.0;
       for (const auto& p : presses) {
-        if (now_ - start >= p.from_us && now_ - start < p.until_us) stimuli_[static_cast<std::size_t>(p.input)] = 1.0;
+        if (now_ - start >= p.from_us && now_ - start < p.until_us)
+          stimuli_[static_cast<std::size_t>(p.input)] = 1.0;
       }
       if (sampler_.feed(now_, stimuli_)) {
         const int action = network_.step(sampler_.sample());
@@ -78,9 +81,11 @@ int main(int argc, char** argv) {
     args.positional();
     const auto config = core::load_brain_config(path);
     const char* buttons[] = {"back_front", "back_middle", "back_rear"};
-    if (config.neurons.size() > 3) throw cli::UsageError("the demo trains at most three actions, one per back button");
+    if (config.neurons.size() > 3)
+      throw cli::UsageError("the demo trains at most three actions, one per back button");
     for (std::size_t j = 0; j < config.neurons.size(); ++j) {
-      if (config.input_index(buttons[j]) < 0) throw cli::UsageError(std::string("the config has no input ") + buttons[j]);
+      if (config.input_index(buttons[j]) < 0)
+        throw cli::UsageError(std::string("the config has no input ") + buttons[j]);
     }
 
     Trainee dog(config);

@@ -80,7 +80,8 @@ Options parse(int argc, char** argv) {
   o.camera_scale = std::stoi(args.option("camera-scale", "2"));
   o.trainer_stdin = args.flag("trainer-stdin");
   o.report_motion = args.flag("report-motion");
-  if (o.camera_fps < 0 || o.camera_fps > ers7::kCameraFps) throw cli::UsageError("--camera-fps must be 0..30");
+  if (o.camera_fps < 0 || o.camera_fps > ers7::kCameraFps)
+    throw cli::UsageError("--camera-fps must be 0..30");
   if (o.camera_scale != 1 && o.camera_scale != 2 && o.camera_scale != 4) {
     throw cli::UsageError("--camera-scale must be 1, 2 or 4");
   }
@@ -106,7 +107,8 @@ openr::LinkConfig link_config(const Options& o) {
     std::ifstream file(o.key_file);
     const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     config.key_size = protocol::parse_key_text(text.c_str(), config.key);
-    if (!file || config.key_size == 0) throw cli::UsageError("--key-file " + o.key_file + " holds no key (hex)");
+    if (!file || config.key_size == 0)
+      throw cli::UsageError("--key-file " + o.key_file + " holds no key (hex)");
   }
   std::random_device device;
   for (auto& byte : config.nonce_seed) byte = static_cast<std::uint8_t>(device());
@@ -124,8 +126,10 @@ class SteadyClock final : public openr::LinkClock {
 // One line of the trainer's hands; unknown lines are reported and skipped.
 void obey_trainer_line(sim::Trainer& hands, const std::string& line) {
   static const std::pair<const char*, sim::TouchSensor> sensors[] = {
-      {"head", sim::TouchSensor::kHead},           {"back_front", sim::TouchSensor::kBackFront},
-      {"back_middle", sim::TouchSensor::kBackMiddle}, {"back_rear", sim::TouchSensor::kBackRear},
+      {"head", sim::TouchSensor::kHead},
+      {"back_front", sim::TouchSensor::kBackFront},
+      {"back_middle", sim::TouchSensor::kBackMiddle},
+      {"back_rear", sim::TouchSensor::kBackRear},
       {"chin", sim::TouchSensor::kChin}};
   std::istringstream words(line);
   std::string verb, argument;
@@ -139,7 +143,8 @@ void obey_trainer_line(sim::Trainer& hands, const std::string& line) {
   if (verb == "hand_away") return hands.remove_hand();
   if (verb == "hide_ball") return hands.hide_ball();
   if (verb == "ball" && !argument.empty()) return hands.show_ball_in_front(std::stod(argument));
-  if (!verb.empty()) std::fprintf(stderr, "klopfdog ers7-emulator: unknown trainer line '%s'\n", line.c_str());
+  if (!verb.empty())
+    std::fprintf(stderr, "klopfdog ers7-emulator: unknown trainer line '%s'\n", line.c_str());
 }
 
 // Whatever whole lines standard input holds now; never waits.
@@ -162,23 +167,28 @@ double histogram_quantile(const openr::RoundTripStats& s, double q) {
   long seen = 0;
   for (int i = 0; i < openr::RoundTripStats::kBuckets; ++i) {
     seen += s.histogram[i];
-    if (seen > 0 && seen >= q * static_cast<double>(s.count)) return (i + 0.5) * static_cast<int>(openr::RoundTripStats::kBucketUs) / 1000.0;
+    if (seen > 0 && seen >= q * static_cast<double>(s.count))
+      return (i + 0.5) * static_cast<int>(openr::RoundTripStats::kBucketUs) / 1000.0;
   }
   return 0.0;
 }
 
 void print_link(const openr::AntLink& link, double seconds) {
-  std::printf("link: sessions %ld, bytes sent %ld (%.0f B/s, %.2f Mbit/s), camera images %ld, rejected: malformed %ld, "
-              "crc %ld, unauthenticated %ld, replayed %ld, invalid %ld\n",
-              link.sessions(), link.bytes_sent(), link.bytes_sent() / seconds, link.bytes_sent() * 8e-6 / seconds,
-              link.camera_images_sent(), link.rejected(openr::kRejectMalformed), link.rejected(openr::kRejectCrc),
-              link.rejected(openr::kRejectUnauthenticated), link.rejected(openr::kRejectReplayed),
-              link.rejected(openr::kRejectInvalid));
+  std::printf(
+      "link: sessions %ld, bytes sent %ld (%.0f B/s, %.2f Mbit/s), camera images %ld, rejected: malformed "
+      "%ld, "
+      "crc %ld, unauthenticated %ld, replayed %ld, invalid %ld\n",
+      link.sessions(), link.bytes_sent(), link.bytes_sent() / seconds, link.bytes_sent() * 8e-6 / seconds,
+      link.camera_images_sent(), link.rejected(openr::kRejectMalformed), link.rejected(openr::kRejectCrc),
+      link.rejected(openr::kRejectUnauthenticated), link.rejected(openr::kRejectReplayed),
+      link.rejected(openr::kRejectInvalid));
   const openr::RoundTripStats& r = link.round_trips();
   if (r.count > 0) {
-    std::printf("sensor frame to action command round trip: %ld commands, min %.2f ms, median %.2f ms, p99 %.2f ms, "
-                "max %.2f ms\n", r.count, r.min_us / 1000.0, histogram_quantile(r, 0.5), histogram_quantile(r, 0.99),
-                r.max_us / 1000.0);
+    std::printf(
+        "sensor frame to action command round trip: %ld commands, min %.2f ms, median %.2f ms, p99 %.2f ms, "
+        "max %.2f ms\n",
+        r.count, r.min_us / 1000.0, histogram_quantile(r, 0.5), histogram_quantile(r, 0.99),
+        r.max_us / 1000.0);
   }
 }
 
@@ -191,7 +201,8 @@ class MotionReport {
     const openr::SafetyState state = body.state();
     if (action == action_ && walking == walking_ && state == state_) return;
     action_ = action, walking_ = walking, state_ = state;
-    const auto us = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
+    const auto us =
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
     std::printf("motion t_us=%lld action=%s walking=%d state=%s\n", static_cast<long long>(us),
                 actions::action_name(action), walking ? 1 : 0, openr::safety_state_name(state));
     std::fflush(stdout);
@@ -243,16 +254,18 @@ int run(const Options& o) {
     next += period;
     // Serve the network while waiting for the next cycle.
     for (auto left = next - Clock::now(); left > std::chrono::milliseconds(1); left = next - Clock::now()) {
-      runtime.poll_network(static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(left).count()) - 1);
+      runtime.poll_network(
+          static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(left).count()) - 1);
     }
     std::this_thread::sleep_until(next);
   }
   const double seconds = std::max(1e-3, std::chrono::duration<double>(Clock::now() - started).count());
   print_link(body->transport(), seconds);
   runtime.shutdown();
-  std::printf("cycles %zu, start lateness against the 32 ms period: median %.3f ms, p99 %.3f ms, worst %.3f ms\n",
-              lateness_ms.size(), percentile(lateness_ms, 0.5), percentile(lateness_ms, 0.99),
-              percentile(lateness_ms, 1.0));
+  std::printf(
+      "cycles %zu, start lateness against the 32 ms period: median %.3f ms, p99 %.3f ms, worst %.3f ms\n",
+      lateness_ms.size(), percentile(lateness_ms, 0.5), percentile(lateness_ms, 0.99),
+      percentile(lateness_ms, 1.0));
   return cli::kExitOk;
 }
 

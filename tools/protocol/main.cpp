@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     }
     const auto config_path = args.option("config", "");
     const auto files = args.positional();
-    if (config_path.empty() || files.size() != 1) throw cli::UsageError("give --config BRAIN.yaml and one PROTOCOL.csv");
+    if (config_path.empty() || files.size() != 1)
+      throw cli::UsageError("give --config BRAIN.yaml and one PROTOCOL.csv");
     const auto config = core::load_brain_config(config_path);
     std::ifstream in(files[0]);
     if (!in) {

@@ -22,7 +22,8 @@ namespace {
 using namespace klopfdog;
 
 const char* kUsage =
-    "usage: klopfdog sim [--seconds S] [--actions T:ACTION,...] [--ball AHEAD_M[,LEFT_M[,HEIGHT_M]]] [--lie]\n"
+    "usage: klopfdog sim [--seconds S] [--actions T:ACTION,...] [--ball AHEAD_M[,LEFT_M[,HEIGHT_M]]] "
+    "[--lie]\n"
     "                    [--seed N] [--calibration FILE] [--png-dir DIR] [--png-every S]\n"
     "  Simulates the dog for S seconds (default 10). --actions gives timed commands, e.g.\n"
     "  0:forward,4:sit,7:stand (actions: forward, backward, sit, stand, stop, none), each held\n"

@@ -24,15 +24,40 @@ void Experimenter::begin(Clock::time_point now) { ask(set_, "", "", now); }
 
 bool Experimenter::key(int key, Clock::time_point now) {
   switch (key) {
-    case 'N': case 'n': ask("natural", "", "", now); return true;
-    case 'U': case 'u': ask("unnatural", "", "", now); return true;
-    case 'F': case 'f': ask(set_, "finding_us", "forward", now); return true;
-    case 'S': case 's': ask(set_, "finding_us", "sit", now); return true;
-    case 'B': case 'b': ask(set_, "finding_us", "backward", now); return true;
-    case 'T': case 't': ask(set_, "training", "task", now); return true;
-    case 'E': case 'e': end(true, "the experimenter ended it"); return true;
-    case 'X': case 'x': end(false, "the experimenter marked a failure"); return true;
-    default: return false;
+    case 'N':
+    case 'n':
+      ask("natural", "", "", now);
+      return true;
+    case 'U':
+    case 'u':
+      ask("unnatural", "", "", now);
+      return true;
+    case 'F':
+    case 'f':
+      ask(set_, "finding_us", "forward", now);
+      return true;
+    case 'S':
+    case 's':
+      ask(set_, "finding_us", "sit", now);
+      return true;
+    case 'B':
+    case 'b':
+      ask(set_, "finding_us", "backward", now);
+      return true;
+    case 'T':
+    case 't':
+      ask(set_, "training", "task", now);
+      return true;
+    case 'E':
+    case 'e':
+      end(true, "the experimenter ended it");
+      return true;
+    case 'X':
+    case 'x':
+      end(false, "the experimenter marked a failure");
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -45,7 +70,8 @@ void Experimenter::ask(const std::string& set, const std::string& phase, const s
   request.schema_version = lcmt_brain_select::SCHEMA_VERSION;
   request.request = next_request_++;
   request.set = set;
-  request.phase = phase == "finding_us" ? lcmt_brain_select::PHASE_FINDING_US : lcmt_brain_select::PHASE_TRAINING;
+  request.phase =
+      phase == "finding_us" ? lcmt_brain_select::PHASE_FINDING_US : lcmt_brain_select::PHASE_TRAINING;
   request.action = phase == "finding_us" ? action : "";
   pending_ = Request{request.request, set, phase, action, now};
   out_.select(request);
@@ -56,8 +82,9 @@ void Experimenter::on_installed(const lcmt_brain_installed& answer) {
   const Request request = *pending_;
   pending_.reset();
   if (!answer.accepted) {
-    out_.say("the brain refused " + request.set + " " + (request.phase.empty() ? "training" : request.action) + ": " +
-             answer.reason + "; it runs on with " + answer.set);
+    out_.say("the brain refused " + request.set + " " +
+             (request.phase.empty() ? "training" : request.action) + ": " + answer.reason +
+             "; it runs on with " + answer.set);
     return;
   }
   set_ = answer.set;
@@ -70,10 +97,10 @@ void Experimenter::on_installed(const lcmt_brain_installed& answer) {
     return;
   }
   trial_ = Trial{request.phase, request.action, answer.utime, false};
-  out_.mark(answer.utime, study::start_mark({subject_, request.phase, set_, request.action, answer.us, answer.config,
-                                             version_}));
-  out_.say("trial " + std::to_string(trials_done_ + 1) + " started: " + request.phase + " " + request.action + ", " +
-           set_ + " set (" + answer.config + ", US " + answer.us + ") at " + seconds(answer.utime));
+  out_.mark(answer.utime, study::start_mark({subject_, request.phase, set_, request.action, answer.us,
+                                             answer.config, version_}));
+  out_.say("trial " + std::to_string(trials_done_ + 1) + " started: " + request.phase + " " + request.action +
+           ", " + set_ + " set (" + answer.config + ", US " + answer.us + ") at " + seconds(answer.utime));
 }
 
 void Experimenter::on_frame(const lcmt_sensor_frame& frame) {
@@ -82,15 +109,17 @@ void Experimenter::on_frame(const lcmt_sensor_frame& frame) {
   if (!trial_ || trial_->phase != "finding_us" || frame.utime < trial_->started_utime) return;
   actions::Action wanted = actions::kNone;
   actions::parse_action(trial_->action.c_str(), &wanted);
-  if (frame.action != static_cast<std::int8_t>(wanted)) trial_->armed = true;
-  else if (trial_->armed) end(true, "the dog did " + trial_->action);
+  if (frame.action != static_cast<std::int8_t>(wanted))
+    trial_->armed = true;
+  else if (trial_->armed)
+    end(true, "the dog did " + trial_->action);
 }
 
 void Experimenter::end(bool success, const std::string& why) {
   if (!trial_) return;
   out_.mark(body_utime_, study::end_mark(success));
-  out_.say("trial " + std::to_string(trials_done_ + 1) + " ended " + (success ? "done" : "failed") + " after " +
-           seconds(body_utime_ - trial_->started_utime) + ": " + why);
+  out_.say("trial " + std::to_string(trials_done_ + 1) + " ended " + (success ? "done" : "failed") +
+           " after " + seconds(body_utime_ - trial_->started_utime) + ": " + why);
   trial_.reset();
   ++trials_done_;
 }
@@ -106,7 +135,8 @@ std::string Experimenter::status() const {
   std::string text = "study: subject " + std::to_string(subject_) + ", set " + set_ + ", ";
   if (pending_) return text + "waiting for the brain";
   if (!trial_) return text + "no trial running (" + std::to_string(trials_done_) + " done)";
-  return text + "trial " + trial_->phase + " " + trial_->action + ": " + seconds(body_utime_ - trial_->started_utime);
+  return text + "trial " + trial_->phase + " " + trial_->action + ": " +
+         seconds(body_utime_ - trial_->started_utime);
 }
 
 }  // namespace klopfdog::tools

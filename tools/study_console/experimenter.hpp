@@ -23,9 +23,9 @@ namespace klopfdog::tools {
 class ExperimenterOutput {
  public:
   virtual ~ExperimenterOutput() = default;
-  virtual void select(const lcmt_brain_select& request) = 0;        // to the study brain
+  virtual void select(const lcmt_brain_select& request) = 0;           // to the study brain
   virtual void mark(std::int64_t utime, const std::string& note) = 0;  // a study mark, at the body's utime
-  virtual void say(const std::string& line) = 0;                     // to the experimenter
+  virtual void say(const std::string& line) = 0;                       // to the experimenter
 };
 
 class Experimenter {
@@ -36,7 +36,7 @@ class Experimenter {
 
   Experimenter(int subject, std::string version, ExperimenterOutput& out);
 
-  void begin(Clock::time_point now);  // installs the natural set's training brain
+  void begin(Clock::time_point now);         // installs the natural set's training brain
   bool key(int key, Clock::time_point now);  // false when the key means nothing here
   void on_frame(const lcmt_sensor_frame& frame);
   void on_installed(const lcmt_brain_installed& answer);
@@ -58,7 +58,8 @@ class Experimenter {
     std::int64_t started_utime = 0;
     bool armed = false;  // a finding trial ends on its behaviour only after a frame without it
   };
-  void ask(const std::string& set, const std::string& phase, const std::string& action, Clock::time_point now);
+  void ask(const std::string& set, const std::string& phase, const std::string& action,
+           Clock::time_point now);
   void start(const lcmt_brain_installed& answer);
   void end(bool success, const std::string& why);
 

@@ -67,7 +67,9 @@ class SessionRecorder {
  public:
   SessionRecorder(bridge::Transport& transport, const std::string& path, const bridge::Channels& channels,
                   const std::string& dog)
-      : transport_(transport), log_(lcm_eventlog_create(path.c_str(), "w")), sensor_frame_(channels.sensor_frame) {
+      : transport_(transport),
+        log_(lcm_eventlog_create(path.c_str(), "w")),
+        sensor_frame_(channels.sensor_frame) {
     if (!log_) throw std::runtime_error("cannot write the LCM log " + path);
     const std::string pattern = dog.empty() ? "[^/]*" : dog + "/.*";
     subscription_ = lcm_subscribe(transport_.lcm(), pattern.c_str(), &SessionRecorder::on_message, this);
@@ -108,8 +110,11 @@ class SessionRecorder {
 // The console's requests and marks go on LCM; what it says goes to standard output.
 class LcmOutput final : public tools::ExperimenterOutput {
  public:
-  LcmOutput(bridge::Publisher& publisher, const bridge::Channels& channels) : publisher_(publisher), channels_(channels) {}
-  void select(const lcmt_brain_select& request) override { publisher_.publish(channels_.brain_select, request); }
+  LcmOutput(bridge::Publisher& publisher, const bridge::Channels& channels)
+      : publisher_(publisher), channels_(channels) {}
+  void select(const lcmt_brain_select& request) override {
+    publisher_.publish(channels_.brain_select, request);
+  }
   void mark(std::int64_t utime, const std::string& note) override {
     lcmt_trainer_command m{};
     m.utime = utime;
@@ -133,15 +138,16 @@ int run(const Options& o) {
   bridge::Transport transport(bridge::resolve_lcm_url(o.lcm_url));
   bridge::Publisher publisher(transport);
   std::unique_ptr<SessionRecorder> recorder;
-  if (!o.log_path.empty()) recorder = std::make_unique<SessionRecorder>(transport, o.log_path, channels, o.dog);
+  if (!o.log_path.empty())
+    recorder = std::make_unique<SessionRecorder>(transport, o.log_path, channels, o.dog);
   LcmOutput output(publisher, channels);
   tools::Experimenter experimenter(o.subject, KLOPFDOG_VERSION, output);
-  bridge::Inbox<lcmt_sensor_frame> frames(&transport, channels.sensor_frame,
-                                          [&](const lcmt_sensor_frame& f) { experimenter.on_frame(f); }, {},
-                                          "klopfdog study-console");
-  bridge::Inbox<lcmt_brain_installed> answers(&transport, channels.brain_installed,
-                                              [&](const lcmt_brain_installed& a) { experimenter.on_installed(a); },
-                                              {}, "klopfdog study-console");
+  bridge::Inbox<lcmt_sensor_frame> frames(
+      &transport, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { experimenter.on_frame(f); }, {},
+      "klopfdog study-console");
+  bridge::Inbox<lcmt_brain_installed> answers(
+      &transport, channels.brain_installed,
+      [&](const lcmt_brain_installed& a) { experimenter.on_installed(a); }, {}, "klopfdog study-console");
   cli::RawTerminal terminal(false);
   output.say("klopfdog study-console: subject " + std::to_string(o.subject) + " on " + transport.url() +
              (recorder ? ", recording " + o.log_path : std::string()));
@@ -158,13 +164,15 @@ int run(const Options& o) {
     experimenter.tick(Clock::now());
   }
   if (recorder) recorder->stop_frames();
-  const auto linger_until = Clock::now() + std::chrono::milliseconds(300);  // the last marks and answers come back
+  const auto linger_until =
+      Clock::now() + std::chrono::milliseconds(300);  // the last marks and answers come back
   while (Clock::now() < linger_until) transport.handle(20);
   if (experimenter.trial_running()) output.say("the running trial has no end mark: the report leaves it out");
-  output.say("klopfdog study-console: " + std::to_string(experimenter.trials_done()) + " trials" +
-             (recorder ? ", " + std::to_string(recorder->events()) + " messages in " + o.log_path : std::string()) +
-             "; dropped " + std::to_string(frames.counters().dropped() + answers.counters().dropped()) +
-             " malformed or invalid messages");
+  output.say(
+      "klopfdog study-console: " + std::to_string(experimenter.trials_done()) + " trials" +
+      (recorder ? ", " + std::to_string(recorder->events()) + " messages in " + o.log_path : std::string()) +
+      "; dropped " + std::to_string(frames.counters().dropped() + answers.counters().dropped()) +
+      " malformed or invalid messages");
   return cli::kExitOk;
 }
 

@@ -15,12 +15,12 @@
 
 #include "cli.hpp"
 #include "experimenter.hpp"
-#include "terminal.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/sim/camera.hpp"
 #include "klopfdog/study/session_log.hpp"
 #include "klopfdog/study/sim_arena.hpp"
 #include "klopfdog/study/trace.hpp"
+#include "terminal.hpp"
 #include "terminal_view.hpp"
 
 namespace {
@@ -108,7 +108,8 @@ class InProcessStudy final : public tools::ExperimenterOutput {
  public:
   InProcessStudy(study::SessionLog& log, int subject)
       : log_(log),
-        variants_(core::study_variants(core::load_study_sets(std::string(KLOPFDOG_CONFIG_DIR) + "/study-sets.yaml"))),
+        variants_(core::study_variants(
+            core::load_study_sets(std::string(KLOPFDOG_CONFIG_DIR) + "/study-sets.yaml"))),
         experimenter_(subject, KLOPFDOG_VERSION, *this) {
     experimenter_.begin(tools::Experimenter::Clock::now());
   }
@@ -143,7 +144,9 @@ class InProcessStudy final : public tools::ExperimenterOutput {
     }
     experimenter_.on_installed(answer);
   }
-  void mark(std::int64_t, const std::string& note) override { log_.mark(note); }  // stamped with the same frame
+  void mark(std::int64_t, const std::string& note) override {
+    log_.mark(note);
+  }  // stamped with the same frame
   void say(const std::string& line) override { said_ = line; }
 
  private:
@@ -217,9 +220,7 @@ class Session {
     return running;
   }
 
-  std::string study_line() const {
-    return experimenter_ ? experimenter_->status() : std::string();
-  }
+  std::string study_line() const { return experimenter_ ? experimenter_->status() : std::string(); }
 
   core::BrainConfig brain_;
   study::SimArena sim_;

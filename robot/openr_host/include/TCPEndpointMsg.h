@@ -40,7 +40,11 @@ struct TCPEndpointListenMsg : public TCPEndpointBaseMsg {
   IPAddress fAddress;
   Port fPort;
   TCPEndpointListenMsg(antModuleRef& module, IPAddress l = 0, Port lp = 0, IPAddress f = 0, Port fp = 0)
-      : TCPEndpointBaseMsg(module, TCPEndpoint_Operation_Listen), lAddress(l), lPort(lp), fAddress(f), fPort(fp) {}
+      : TCPEndpointBaseMsg(module, TCPEndpoint_Operation_Listen),
+        lAddress(l),
+        lPort(lp),
+        fAddress(f),
+        fPort(fp) {}
 };
 
 struct TCPEndpointSendMsg : public TCPEndpointBaseMsg {
@@ -58,7 +62,10 @@ struct TCPEndpointReceiveMsg : public TCPEndpointBaseMsg {
   int sizeMax;
   int16 queueNr;
   TCPEndpointReceiveMsg(antModuleRef& module, byte* b, int smin, int smax, int16 q = 0)
-      : TCPEndpointBaseMsg(module, TCPEndpoint_Operation_Receive), buffer(b), sizeMin(smin), sizeMax(smax),
+      : TCPEndpointBaseMsg(module, TCPEndpoint_Operation_Receive),
+        buffer(b),
+        sizeMin(smin),
+        sizeMax(smax),
         queueNr(q) {}
 };
 
@@ -68,8 +75,11 @@ struct TCPEndpointCloseMsg : public TCPEndpointBaseMsg {
   int lingerTime;
   int16 queueNr;
   TCPEndpointCloseMsg(antModuleRef& module, bool l = false, int lt = 0, bool a = false, int16 q = -100)
-      : TCPEndpointBaseMsg(module, TCPEndpoint_Operation_Close), abort(a), linger(l), lingerTime(lt), queueNr(q) {}
+      : TCPEndpointBaseMsg(module, TCPEndpoint_Operation_Close),
+        abort(a),
+        linger(l),
+        lingerTime(lt),
+        queueNr(q) {}
 };
 
 #endif
-

@@ -21,7 +21,10 @@ class antSharedBuffer {
   }
   void* GetAddress() const { return mapped_ ? address_ : 0; }
   uint32 GetSize() const { return size_; }
-  void HostAssign(void* address, uint32 size) { address_ = address; size_ = size; }
+  void HostAssign(void* address, uint32 size) {
+    address_ = address;
+    size_ = size;
+  }
 
  private:
   void* address_;
@@ -36,7 +39,10 @@ struct antEnvCreateEndpointMsg : public antEnvMsg {
   antModuleRef moduleRef;
 
   antEnvCreateEndpointMsg(int32 p, int32 pool = 0)
-      : antEnvMsg(antModuleRef(), antEnv_Operation_CreateEndpoint), protocol(p), poolSize(pool), error(ANT_FAIL) {}
+      : antEnvMsg(antModuleRef(), antEnv_Operation_CreateEndpoint),
+        protocol(p),
+        poolSize(pool),
+        error(ANT_FAIL) {}
 };
 
 struct antEnvCreateSharedBufferMsg : public antEnvMsg {

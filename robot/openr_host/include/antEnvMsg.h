@@ -31,10 +31,15 @@ struct antEnvMsg {
   antEnvMsgInvocation invocationType;
   void* continuation;
 
-  antEnvMsg() : dstSelector(UNDEF), dstOperation(0), msgSize(0), invocationType(ANTENVMSG_SEND), continuation(0) {}
+  antEnvMsg()
+      : dstSelector(UNDEF), dstOperation(0), msgSize(0), invocationType(ANTENVMSG_SEND), continuation(0) {}
   antEnvMsg(antModuleRef module, int32 operation)
-      : dstSelector(UNDEF), dstModule(module), dstOperation(operation), msgSize(0),
-        invocationType(ANTENVMSG_SEND), continuation(0) {}
+      : dstSelector(UNDEF),
+        dstModule(module),
+        dstOperation(operation),
+        msgSize(0),
+        invocationType(ANTENVMSG_SEND),
+        continuation(0) {}
 
   antError Send(antStackRef target, OID& sender, int32 selector, int msgSize);
   antError Call(antStackRef target, int msgSize);

@@ -27,7 +27,8 @@ Impl& impl() { return Runtime::current()->impl(); }
 
 Endpoint* endpoint_of(const antModuleRef& ref) {
   Impl& i = impl();
-  return ref.index >= 0 && ref.index < i.endpoint_count ? &i.endpoints[static_cast<std::size_t>(ref.index)] : nullptr;
+  return ref.index >= 0 && ref.index < i.endpoint_count ? &i.endpoints[static_cast<std::size_t>(ref.index)]
+                                                        : nullptr;
 }
 
 void make_nonblocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL, 0) | O_NONBLOCK); }
@@ -83,7 +84,8 @@ Progress advance(PendingOp& op, int override_port) {
     }
     case TCPEndpoint_Operation_Receive: {
       auto* msg = reinterpret_cast<TCPEndpointReceiveMsg*>(op.message);
-      const ssize_t n = recv(e->connection_fd, msg->buffer, static_cast<std::size_t>(msg->sizeMax), MSG_DONTWAIT);
+      const ssize_t n =
+          recv(e->connection_fd, msg->buffer, static_cast<std::size_t>(msg->sizeMax), MSG_DONTWAIT);
       if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return Progress::kWaiting;
       msg->error = n > 0 ? TCP_SUCCESS : (n == 0 ? TCP_CONNECTION_CLOSED : TCP_CONNECTION_RESET);
       msg->sizeMin = n > 0 ? static_cast<int>(n) : 0;
@@ -92,8 +94,8 @@ Progress advance(PendingOp& op, int override_port) {
     case TCPEndpoint_Operation_Send: {
       auto* msg = reinterpret_cast<TCPEndpointSendMsg*>(op.message);
       while (op.sent < msg->size) {
-        const ssize_t n = send(e->connection_fd, msg->buffer + op.sent, static_cast<std::size_t>(msg->size - op.sent),
-                               MSG_DONTWAIT | MSG_NOSIGNAL);
+        const ssize_t n = send(e->connection_fd, msg->buffer + op.sent,
+                               static_cast<std::size_t>(msg->size - op.sent), MSG_DONTWAIT | MSG_NOSIGNAL);
         if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return Progress::kWaiting;
         if (n <= 0) {
           msg->error = TCP_CONNECTION_RESET;
@@ -110,7 +112,9 @@ Progress advance(PendingOp& op, int override_port) {
       base->error = TCP_SUCCESS;
       return Progress::kDone;
     }
-    default: base->error = TCP_OPERATION_UNKNOWN; return Progress::kDone;
+    default:
+      base->error = TCP_OPERATION_UNKNOWN;
+      return Progress::kDone;
   }
 }
 
@@ -139,7 +143,6 @@ void close_endpoints(Impl& i) {
   i.endpoint_count = 0;
 }
 
-
 void Runtime::poll_network(int timeout_ms) {
   Impl& i = *impl_;
   std::array<pollfd, 16> fds{};
@@ -152,7 +155,8 @@ void Runtime::poll_network(int timeout_ms) {
     const bool listening = base->dstOperation == TCPEndpoint_Operation_Listen;
     const int fd = listening ? e->listen_fd : e->connection_fd;
     if (fd < 0) continue;
-    fds[n++] = {fd, static_cast<short>(base->dstOperation == TCPEndpoint_Operation_Send ? POLLOUT : POLLIN), 0};
+    fds[n++] = {fd, static_cast<short>(base->dstOperation == TCPEndpoint_Operation_Send ? POLLOUT : POLLIN),
+                0};
   }
   if (timeout_ms > 0) poll(fds.data(), n, timeout_ms);
   for (PendingOp& op : i.ops) {

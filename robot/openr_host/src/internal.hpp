@@ -57,11 +57,11 @@ struct Endpoint {
 
 struct Impl {
   std::vector<ObjectRecord> objects;
-  std::vector<std::unique_ptr<Connection>> connections;
+  std::vector<std::unique_ptr<Connection> > connections;
   Connection* sensor = nullptr;
   Connection* image = nullptr;
   Connection* effector = nullptr;
-  std::vector<std::unique_ptr<unsigned char[]>> memory;  // indexed by MemoryRegionID
+  std::vector<std::unique_ptr<unsigned char[]> > memory;  // indexed by MemoryRegionID
   static constexpr int kSensorRegions = 4;
   std::array<RCRegion*, kSensorRegions> sensor_regions{};
   RCRegion* image_region = nullptr;

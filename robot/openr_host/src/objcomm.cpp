@@ -16,7 +16,11 @@ RCRegion::RCRegion() : base_(nullptr), size_(0), memID_(0), offset_(0), referenc
 RCRegion::RCRegion(size_t size)
     : base_(new char[size]), size_(size), memID_(0), offset_(0), references_(1), owns_memory_(true) {}
 RCRegion::RCRegion(MemoryRegionID memID, offset_t offset, void* base, size_t size)
-    : base_(static_cast<char*>(base)), size_(size), memID_(memID), offset_(offset), references_(1),
+    : base_(static_cast<char*>(base)),
+      size_(size),
+      memID_(memID),
+      offset_(offset),
+      references_(1),
       owns_memory_(false) {}
 RCRegion::~RCRegion() {
   if (owns_memory_) delete[] base_;
@@ -145,7 +149,8 @@ int osysprint(const char* format, ...) {
 }
 
 int osyslog(int priority, const char* format, ...) {
-  static const char* const kPrefix[] = {"[syslog] ", "[syslog error] ", "[syslog warning] ", "[syslog info] "};
+  static const char* const kPrefix[] = {"[syslog] ", "[syslog error] ", "[syslog warning] ",
+                                        "[syslog info] "};
   va_list args;
   va_start(args, format);
   const int n = vlog(kPrefix[priority >= 1 && priority <= 3 ? priority : 0], format, args, true);
@@ -161,17 +166,28 @@ using K = PrimitiveKind;
 using S = SensorChannel;
 constexpr int ch(S s) { return static_cast<int>(s); }
 const PrimitiveInfo kDesign[] = {
-    {"PRM:/r2/c1-Joint2:21", K::kJoint, 0}, {"PRM:/r2/c1/c2-Joint2:22", K::kJoint, 1},
-    {"PRM:/r2/c1/c2/c3-Joint2:23", K::kJoint, 2}, {"PRM:/r4/c1-Joint2:41", K::kJoint, 3},
-    {"PRM:/r4/c1/c2-Joint2:42", K::kJoint, 4}, {"PRM:/r4/c1/c2/c3-Joint2:43", K::kJoint, 5},
-    {"PRM:/r3/c1-Joint2:31", K::kJoint, 6}, {"PRM:/r3/c1/c2-Joint2:32", K::kJoint, 7},
-    {"PRM:/r3/c1/c2/c3-Joint2:33", K::kJoint, 8}, {"PRM:/r5/c1-Joint2:51", K::kJoint, 9},
-    {"PRM:/r5/c1/c2-Joint2:52", K::kJoint, 10}, {"PRM:/r5/c1/c2/c3-Joint2:53", K::kJoint, 11},
-    {"PRM:/r1/c1-Joint2:11", K::kJoint, 12}, {"PRM:/r1/c1/c2-Joint2:12", K::kJoint, 13},
-    {"PRM:/r1/c1/c2/c3-Joint2:13", K::kJoint, 14}, {"PRM:/r6/c1-Joint2:61", K::kJoint, 15},
-    {"PRM:/r6/c2-Joint2:62", K::kJoint, 16}, {"PRM:/r1/c1/c2/c3/c4-Joint2:14", K::kJoint, 17},
-    {"PRM:/a1-Sensor:a1", K::kSensor, ch(S::kAccelForward)}, {"PRM:/a2-Sensor:a2", K::kSensor, ch(S::kAccelLeft)},
-    {"PRM:/a3-Sensor:a3", K::kSensor, ch(S::kAccelUp)}, {"PRM:/p1-Sensor:p1", K::kSensor, ch(S::kChestIr)},
+    {"PRM:/r2/c1-Joint2:21", K::kJoint, 0},
+    {"PRM:/r2/c1/c2-Joint2:22", K::kJoint, 1},
+    {"PRM:/r2/c1/c2/c3-Joint2:23", K::kJoint, 2},
+    {"PRM:/r4/c1-Joint2:41", K::kJoint, 3},
+    {"PRM:/r4/c1/c2-Joint2:42", K::kJoint, 4},
+    {"PRM:/r4/c1/c2/c3-Joint2:43", K::kJoint, 5},
+    {"PRM:/r3/c1-Joint2:31", K::kJoint, 6},
+    {"PRM:/r3/c1/c2-Joint2:32", K::kJoint, 7},
+    {"PRM:/r3/c1/c2/c3-Joint2:33", K::kJoint, 8},
+    {"PRM:/r5/c1-Joint2:51", K::kJoint, 9},
+    {"PRM:/r5/c1/c2-Joint2:52", K::kJoint, 10},
+    {"PRM:/r5/c1/c2/c3-Joint2:53", K::kJoint, 11},
+    {"PRM:/r1/c1-Joint2:11", K::kJoint, 12},
+    {"PRM:/r1/c1/c2-Joint2:12", K::kJoint, 13},
+    {"PRM:/r1/c1/c2/c3-Joint2:13", K::kJoint, 14},
+    {"PRM:/r6/c1-Joint2:61", K::kJoint, 15},
+    {"PRM:/r6/c2-Joint2:62", K::kJoint, 16},
+    {"PRM:/r1/c1/c2/c3/c4-Joint2:14", K::kJoint, 17},
+    {"PRM:/a1-Sensor:a1", K::kSensor, ch(S::kAccelForward)},
+    {"PRM:/a2-Sensor:a2", K::kSensor, ch(S::kAccelLeft)},
+    {"PRM:/a3-Sensor:a3", K::kSensor, ch(S::kAccelUp)},
+    {"PRM:/p1-Sensor:p1", K::kSensor, ch(S::kChestIr)},
     {"PRM:/r1/c1/c2/c3/t1-Sensor:t1", K::kSensor, ch(S::kHeadTouch)},
     {"PRM:/t4-Sensor:t4", K::kSensor, ch(S::kBackFrontTouch)},
     {"PRM:/t3-Sensor:t3", K::kSensor, ch(S::kBackMiddleTouch)},

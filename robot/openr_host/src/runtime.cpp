@@ -40,9 +40,16 @@ OSystemEvent boot_event() { return OSystemEvent(oreasonBOOT, nullptr, 0); }
 }  // namespace
 
 const char* call_name(CallKind kind) {
-  static const char* const kNames[] = {"Init", "Start", "Stop", "Destroy", "SetMotorPower(on)",
-                                       "SetMotorPower(off)", "SetJointGain", "EnableJointGain",
-                                       "DisableJointGain", "command buffer"};
+  static const char* const kNames[] = {"Init",
+                                       "Start",
+                                       "Stop",
+                                       "Destroy",
+                                       "SetMotorPower(on)",
+                                       "SetMotorPower(off)",
+                                       "SetJointGain",
+                                       "EnableJointGain",
+                                       "DisableJointGain",
+                                       "command buffer"};
   return kNames[static_cast<int>(kind)];
 }
 
@@ -81,7 +88,8 @@ Runtime::~Runtime() {
   }
   if (impl_->image_region != nullptr) impl_->image_region->RemoveReference();
   for (auto& connection : impl_->connections) {
-    for (int i = 0; i < connection->queued; ++i) connection->queue[static_cast<std::size_t>(i)]->RemoveReference();
+    for (int i = 0; i < connection->queued; ++i)
+      connection->queue[static_cast<std::size_t>(i)]->RemoveReference();
   }
   g_current = nullptr;
 }
@@ -111,7 +119,8 @@ namespace {
 OSensorFrameVectorData* new_sensor_vector(Impl& impl, MemoryRegionID* id, std::size_t* bytes) {
   std::vector<OPrimitiveID> ids;
   for (int i = 0; i < design_count(); ++i) {
-    if (primitive_info(static_cast<OPrimitiveID>(i))->kind != PrimitiveKind::kCamera) ids.push_back(static_cast<OPrimitiveID>(i));
+    if (primitive_info(static_cast<OPrimitiveID>(i))->kind != PrimitiveKind::kCamera)
+      ids.push_back(static_cast<OPrimitiveID>(i));
   }
   const std::size_t n = ids.size();
   const std::size_t info_bytes = sizeof(ODataVectorInfo) + n * sizeof(OSensorFrameInfo);
@@ -222,7 +231,8 @@ void Runtime::init() {
     OObject& object = *impl.objects[static_cast<std::size_t>(connection->object)].object;
     const ObjectType& type = *impl.objects[static_cast<std::size_t>(connection->object)].type;
     if (subject == kSensorService || subject == kImageService) {
-      connection->end = subject == kSensorService ? Connection::RobotEnd::kSensor : Connection::RobotEnd::kImage;
+      connection->end =
+          subject == kSensorService ? Connection::RobotEnd::kSensor : Connection::RobotEnd::kImage;
       connection->attach(*type.observer_at(object, connection->service));
       (subject == kSensorService ? impl.sensor : impl.image) = connection.get();
     } else if (observer == kEffectorService) {
@@ -231,7 +241,8 @@ void Runtime::init() {
       connection->observer_ready = true;  // the effector has room from the start
       impl.effector = connection.get();
     } else {
-      throw std::runtime_error(where + "OVirtualRobotComm has no service " + (robot_subject ? subject : observer));
+      throw std::runtime_error(where + "OVirtualRobotComm has no service " +
+                               (robot_subject ? subject : observer));
     }
     impl.connections.push_back(std::move(connection));
   }
@@ -309,8 +320,8 @@ void Runtime::cycle() {
   for (int i = 0; i < static_cast<int>(sensor_vector->vectorInfo.numData); ++i) {
     sensor_vector->GetInfo(i)->frameNumber = first_frame;
   }
-  robot_->update(playing != nullptr ? reinterpret_cast<const OCommandVectorData*>(playing->Base()) : nullptr, power_,
-                 *sensor_vector);
+  robot_->update(playing != nullptr ? reinterpret_cast<const OCommandVectorData*>(playing->Base()) : nullptr,
+                 power_, *sensor_vector);
   if (playing != nullptr) playing->RemoveReference();
   if (impl.sensor != nullptr) {
     if (impl.sensor->observer_ready) {

@@ -67,8 +67,8 @@ void as_stream(const uint8_t* data, int size) {
 
 void as_payload(const uint8_t* data, int size) {
   if (size < 1) return;
-  static const int kTypes[] = {kHello, kChallenge, kResponse, kWelcome, kCommand, kHeartbeat,
-                               kSensor, kHealth, kEvent, kPong, kCameraChunk};
+  static const int kTypes[] = {kHello,  kChallenge, kResponse, kWelcome, kCommand,    kHeartbeat,
+                               kSensor, kHealth,    kEvent,    kPong,    kCameraChunk};
   const int payload = size - 1 < kMaxPayloadBytes ? size - 1 : kMaxPayloadBytes;
   FrameView view;
   view.type = kTypes[data[0] % (sizeof kTypes / sizeof kTypes[0])];

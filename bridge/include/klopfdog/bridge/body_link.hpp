@@ -23,7 +23,8 @@ class BodyLink {
   using Clock = std::chrono::steady_clock;
   struct Handlers {
     std::function<void(const lcmt_action_command&)> command;  // required; must not throw
-    std::function<void(const lcmt_trainer_command&)> trainer;  // may be empty: trainer commands are then only counted
+    std::function<void(const lcmt_trainer_command&)>
+        trainer;  // may be empty: trainer commands are then only counted
   };
 
   BodyLink(Transport& transport, const Channels& channels, Handlers handlers);
@@ -32,7 +33,8 @@ class BodyLink {
   bool publish_frame(const hal::SensorFrame& frame, const hal::Stimuli& stimuli) noexcept;
   bool publish_event(const actions::ActionEvent& event, std::int64_t utime) noexcept;
   // `text` should be a short fixed text (it is copied into a reserved string).
-  bool publish_heartbeat(std::int64_t utime, std::int8_t state, std::int8_t watchdog, const char* text) noexcept;
+  bool publish_heartbeat(std::int64_t utime, std::int8_t state, std::int8_t watchdog,
+                         const char* text) noexcept;
 
   // Handles whatever has arrived, waiting up to timeout_ms. Returns false on an LCM error.
   bool handle(int timeout_ms) noexcept { return transport_.handle(timeout_ms) >= 0; }

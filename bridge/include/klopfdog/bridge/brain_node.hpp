@@ -32,9 +32,15 @@ class BrainSink {
 class LcmBrainSink final : public BrainSink {
  public:
   LcmBrainSink(Publisher& publisher, const Channels& channels) : publisher_(publisher), channels_(channels) {}
-  void stimulus_event(const lcmt_stimulus_event& m) noexcept override { publisher_.publish(channels_.stimulus_event, m); }
-  void brain_state(const lcmt_brain_state& m) noexcept override { publisher_.publish(channels_.brain_state, m); }
-  void action_command(const lcmt_action_command& m) noexcept override { publisher_.publish(channels_.action_command, m); }
+  void stimulus_event(const lcmt_stimulus_event& m) noexcept override {
+    publisher_.publish(channels_.stimulus_event, m);
+  }
+  void brain_state(const lcmt_brain_state& m) noexcept override {
+    publisher_.publish(channels_.brain_state, m);
+  }
+  void action_command(const lcmt_action_command& m) noexcept override {
+    publisher_.publish(channels_.action_command, m);
+  }
 
  private:
   Publisher& publisher_;
@@ -54,7 +60,8 @@ class BrainNode {
 
   // The brain's heartbeat, filled in place: the ack of the last frame handled plus
   // the receiving side's counters.
-  const lcmt_heartbeat& heartbeat(const InboxCounters& counters, std::int8_t state, const char* text) noexcept;
+  const lcmt_heartbeat& heartbeat(const InboxCounters& counters, std::int8_t state,
+                                  const char* text) noexcept;
 
   // Starts this brain afresh (initial weights, no history, steps counted from 0) to
   // take over from `previous`, the brain that ran until now (a study brain's set
@@ -85,10 +92,10 @@ class BrainNode {
   core::PeriodSampler sampler_;
   core::Network initial_network_;  // copied back by take_over()
   core::PeriodSampler initial_sampler_;
-  std::vector<int> frame_index_;        // for each config input, its index in the frame's stimuli
+  std::vector<int> frame_index_;  // for each config input, its index in the frame's stimuli
   std::vector<actions::Action> action_of_neuron_;
-  std::vector<double> stimuli_;         // this frame's values of the config's inputs
-  std::vector<double> previous_sample_; // the inputs the previous step saw
+  std::vector<double> stimuli_;          // this frame's values of the config's inputs
+  std::vector<double> previous_sample_;  // the inputs the previous step saw
   lcmt_brain_state state_;
   lcmt_action_command command_;
   lcmt_stimulus_event event_;

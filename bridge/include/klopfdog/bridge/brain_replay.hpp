@@ -21,8 +21,8 @@ class ReplayError : public std::runtime_error {
 };
 
 struct ReplayResult {
-  long long frames = 0;            // messages on the sensor-frame channel (dropped ones included)
-  long long frames_dropped = 0;    // of those, refused by validation, as live
+  long long frames = 0;          // messages on the sensor-frame channel (dropped ones included)
+  long long frames_dropped = 0;  // of those, refused by validation, as live
   std::vector<std::vector<std::uint8_t>> replayed;  // encoded brain states of the fresh brain, in order
   std::vector<std::vector<std::uint8_t>> recorded;  // brain-state messages found in the log, in order
 };
@@ -30,8 +30,8 @@ struct ReplayResult {
 // Throws ReplayError when the log cannot be read. `weights_path` (may be empty) is
 // loaded into the fresh brain first, as `klopfdog brain --weights` would. With
 // `trace`, writes the core's CSV trace (core::write_trace_row) of every step.
-ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& config, const Channels& channels,
-                        const std::string& weights_path, std::ostream* trace);
+ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& config,
+                        const Channels& channels, const std::string& weights_path, std::ostream* trace);
 
 // A study session's log into a fresh study brain (`klopfdog brain --study-sets`):
 // the brain installs each set where the live one did, after the frame each
@@ -39,7 +39,8 @@ ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& co
 // brain's announcement when the log began before the brain), so only the brain
 // states of later frames are kept from the log. Throws ReplayError when the log
 // cannot be read or holds no accepted install.
-ReplayResult replay_study_log(const std::string& log_path, const core::StudySets& sets, const Channels& channels);
+ReplayResult replay_study_log(const std::string& log_path, const core::StudySets& sets,
+                              const Channels& channels);
 
 // "" when the sequences are identical; otherwise where they first differ.
 std::string compare_brain_states(const ReplayResult& result);

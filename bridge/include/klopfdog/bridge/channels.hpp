@@ -8,18 +8,25 @@
 
 namespace klopfdog::bridge {
 
-inline constexpr std::string_view kSensorFrameChannel = "SENSOR_FRAME";        // body -> brain, lcmt_sensor_frame
-inline constexpr std::string_view kActionCommandChannel = "ACTION_COMMAND";    // brain -> body, lcmt_action_command
-inline constexpr std::string_view kActionEventChannel = "ACTION_EVENT";        // body, lcmt_action_event
-inline constexpr std::string_view kStimulusEventChannel = "STIMULUS_EVENT";    // brain, lcmt_stimulus_event
-inline constexpr std::string_view kBrainStateChannel = "BRAIN_STATE";          // brain, lcmt_brain_state
-inline constexpr std::string_view kTrainerCommandChannel = "TRAINER_COMMAND";  // trainer -> body, lcmt_trainer_command
-inline constexpr std::string_view kBrainHeartbeatChannel = "BRAIN_HEARTBEAT";  // brain -> body, lcmt_heartbeat (the ack)
-inline constexpr std::string_view kBodyHeartbeatChannel = "BODY_HEARTBEAT";    // body, lcmt_heartbeat
-inline constexpr std::string_view kLinkHealthChannel = "LINK_HEALTH";          // body (ers7 backend), lcmt_link_health
-inline constexpr std::string_view kBrainSelectChannel = "BRAIN_SELECT";        // console -> study brain, lcmt_brain_select
-inline constexpr std::string_view kBrainInstalledChannel = "BRAIN_INSTALLED";  // study brain, lcmt_brain_installed
-inline constexpr std::string_view kStudyTrialChannel = "STUDY_TRIAL";          // experimenter's marks, lcmt_trainer_command
+inline constexpr std::string_view kSensorFrameChannel = "SENSOR_FRAME";  // body -> brain, lcmt_sensor_frame
+inline constexpr std::string_view kActionCommandChannel =
+    "ACTION_COMMAND";                                                    // brain -> body, lcmt_action_command
+inline constexpr std::string_view kActionEventChannel = "ACTION_EVENT";  // body, lcmt_action_event
+inline constexpr std::string_view kStimulusEventChannel = "STIMULUS_EVENT";  // brain, lcmt_stimulus_event
+inline constexpr std::string_view kBrainStateChannel = "BRAIN_STATE";        // brain, lcmt_brain_state
+inline constexpr std::string_view kTrainerCommandChannel =
+    "TRAINER_COMMAND";  // trainer -> body, lcmt_trainer_command
+inline constexpr std::string_view kBrainHeartbeatChannel =
+    "BRAIN_HEARTBEAT";  // brain -> body, lcmt_heartbeat (the ack)
+inline constexpr std::string_view kBodyHeartbeatChannel = "BODY_HEARTBEAT";  // body, lcmt_heartbeat
+inline constexpr std::string_view kLinkHealthChannel =
+    "LINK_HEALTH";  // body (ers7 backend), lcmt_link_health
+inline constexpr std::string_view kBrainSelectChannel =
+    "BRAIN_SELECT";  // console -> study brain, lcmt_brain_select
+inline constexpr std::string_view kBrainInstalledChannel =
+    "BRAIN_INSTALLED";  // study brain, lcmt_brain_installed
+inline constexpr std::string_view kStudyTrialChannel =
+    "STUDY_TRIAL";  // experimenter's marks, lcmt_trainer_command
 
 // A dog name: 1..32 of [A-Za-z0-9_-]. Empty means "no prefix".
 bool valid_dog_name(std::string_view dog);

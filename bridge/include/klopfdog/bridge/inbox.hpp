@@ -51,8 +51,8 @@ Verdict decode_checked(const void* data, std::size_t size, Message& message, con
     return Verdict::kOversized;
   }
   std::int64_t fingerprint = 0;
-  const bool has_fingerprint =
-      size >= sizeof fingerprint && __int64_t_decode_array(data, 0, static_cast<int>(size), &fingerprint, 1) == 8;
+  const bool has_fingerprint = size >= sizeof fingerprint &&
+                               __int64_t_decode_array(data, 0, static_cast<int>(size), &fingerprint, 1) == 8;
   if (!has_fingerprint || fingerprint != Message::getHash()) {
     problem = "wrong type (fingerprint)";
     return Verdict::kWrongType;
@@ -78,7 +78,7 @@ Verdict decode_checked(const void* data, std::size_t size, Message& message, con
 template <class Message>
 class Inbox {
  public:
-  using Handler = std::function<void(const Message&)>;        // must not throw
+  using Handler = std::function<void(const Message&)>;           // must not throw
   using DropHandler = std::function<void(const char* problem)>;  // must not throw
 
   // Subscribes to exactly `channel` on `transport` (when given; nullptr makes an
@@ -107,10 +107,18 @@ class Inbox {
         ++counters_.accepted;
         handler_(message_);
         return true;
-      case Verdict::kOversized: ++counters_.oversized; break;
-      case Verdict::kTruncated: ++counters_.truncated; break;
-      case Verdict::kWrongType: ++counters_.wrong_type; break;
-      case Verdict::kInvalid: ++counters_.invalid; break;
+      case Verdict::kOversized:
+        ++counters_.oversized;
+        break;
+      case Verdict::kTruncated:
+        ++counters_.truncated;
+        break;
+      case Verdict::kWrongType:
+        ++counters_.wrong_type;
+        break;
+      case Verdict::kInvalid:
+        ++counters_.invalid;
+        break;
     }
     last_problem_ = problem;
     log_.report(channel_.c_str(), problem);

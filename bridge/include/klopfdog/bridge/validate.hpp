@@ -24,16 +24,44 @@ inline constexpr std::size_t kTextCapacity = 256;
 
 // The largest encoded message of each type a receiver accepts; anything bigger is
 // dropped before decoding. Generous: a sensor frame encodes to about 1 200 bytes.
-template <class Message> struct MaxBytes;
-template <> struct MaxBytes<lcmt_sensor_frame> { static constexpr std::size_t value = 4096; };
-template <> struct MaxBytes<lcmt_action_command> { static constexpr std::size_t value = 256; };
-template <> struct MaxBytes<lcmt_action_event> { static constexpr std::size_t value = 256; };
-template <> struct MaxBytes<lcmt_stimulus_event> { static constexpr std::size_t value = 256; };
-template <> struct MaxBytes<lcmt_trainer_command> { static constexpr std::size_t value = 1024; };
-template <> struct MaxBytes<lcmt_heartbeat> { static constexpr std::size_t value = 1024; };
-template <> struct MaxBytes<lcmt_brain_state> { static constexpr std::size_t value = 64 * 1024; };
-template <> struct MaxBytes<lcmt_brain_select> { static constexpr std::size_t value = 256; };
-template <> struct MaxBytes<lcmt_brain_installed> { static constexpr std::size_t value = 1024; };
+template <class Message>
+struct MaxBytes;
+template <>
+struct MaxBytes<lcmt_sensor_frame> {
+  static constexpr std::size_t value = 4096;
+};
+template <>
+struct MaxBytes<lcmt_action_command> {
+  static constexpr std::size_t value = 256;
+};
+template <>
+struct MaxBytes<lcmt_action_event> {
+  static constexpr std::size_t value = 256;
+};
+template <>
+struct MaxBytes<lcmt_stimulus_event> {
+  static constexpr std::size_t value = 256;
+};
+template <>
+struct MaxBytes<lcmt_trainer_command> {
+  static constexpr std::size_t value = 1024;
+};
+template <>
+struct MaxBytes<lcmt_heartbeat> {
+  static constexpr std::size_t value = 1024;
+};
+template <>
+struct MaxBytes<lcmt_brain_state> {
+  static constexpr std::size_t value = 64 * 1024;
+};
+template <>
+struct MaxBytes<lcmt_brain_select> {
+  static constexpr std::size_t value = 256;
+};
+template <>
+struct MaxBytes<lcmt_brain_installed> {
+  static constexpr std::size_t value = 1024;
+};
 
 const char* validate(const lcmt_sensor_frame& message) noexcept;
 const char* validate(const lcmt_action_command& message) noexcept;

@@ -41,7 +41,7 @@ struct BrainConfig {
   std::vector<NeuronSpec> neurons;
   std::vector<int> input_lines;  // where each input was named, for error messages
 
-  int input_index(const std::string& name) const;    // -1 when absent
+  int input_index(const std::string& name) const;     // -1 when absent
   int neuron_index(const std::string& action) const;  // -1 when absent
 };
 

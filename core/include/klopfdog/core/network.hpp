@@ -72,21 +72,21 @@ class Network {
   long long steps_ = 0;
   int selected_ = kNoAction;
 
-  Eigen::VectorXd c_;            // c_k, k = 1..tau, stored at k-1
-  Eigen::VectorXi us_of_;        // the US input of each neuron
-  Eigen::MatrixXd excitatory_;   // neurons x inputs; the fixed US weight lives here
-  Eigen::MatrixXd inhibitory_;   // neurons x inputs; zero for the paper model
-  Eigen::MatrixXd net_;          // excitatory + inhibitory, kept in step with them
-  Eigen::VectorXd stimulus_;     // s(t)
+  Eigen::VectorXd c_;                // c_k, k = 1..tau, stored at k-1
+  Eigen::VectorXi us_of_;            // the US input of each neuron
+  Eigen::MatrixXd excitatory_;       // neurons x inputs; the fixed US weight lives here
+  Eigen::MatrixXd inhibitory_;       // neurons x inputs; zero for the paper model
+  Eigen::MatrixXd net_;              // excitatory + inhibitory, kept in step with them
+  Eigen::VectorXd stimulus_;         // s(t)
   Eigen::VectorXd stimulus_change_;  // the change the learning rule sees at t
   Eigen::VectorXd activity_;         // m(t)
   Eigen::VectorXd previous_activity_;
   // Ring buffers over the last tau steps; slot (head_ - k) mod tau holds step t-k.
   // A history column holds every neuron's |w| for one (slot, input).
-  Eigen::MatrixXd change_history_;      // inputs x tau
+  Eigen::MatrixXd change_history_;                                // inputs x tau
   Eigen::Matrix<long long, Eigen::Dynamic, 1> last_change_step_;  // when each input last changed
-  Eigen::MatrixXd excitatory_history_;  // neurons x (inputs*tau): floored |w|
-  Eigen::MatrixXd inhibitory_history_;  // neurons x (inputs*tau)
+  Eigen::MatrixXd excitatory_history_;                            // neurons x (inputs*tau): floored |w|
+  Eigen::MatrixXd inhibitory_history_;                            // neurons x (inputs*tau)
   int head_ = 0;
   bool any_change_now_ = false;
   long long last_any_change_step_ = 0;

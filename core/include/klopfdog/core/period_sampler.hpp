@@ -22,7 +22,9 @@ class PeriodSampler {
   // starts a new timeline: the sampler forgets what it had and steps at once.
   bool feed(std::int64_t utime_us, std::span<const double> stimuli) noexcept;
 
-  std::span<const double> sample() const noexcept { return {held_.data(), static_cast<std::size_t>(held_.size())}; }
+  std::span<const double> sample() const noexcept {
+    return {held_.data(), static_cast<std::size_t>(held_.size())};
+  }
   bool restarted() const noexcept { return restarted_; }  // the last feed began a new timeline
   std::int64_t period_us() const noexcept { return period_us_; }
 

@@ -21,9 +21,9 @@ class ProtocolError : public std::runtime_error {
 };
 
 struct Protocol {
-  int inputs = 0;                 // values per row: one per brain input, in config order
-  std::vector<long long> steps;   // the step column, echoed into the trace
-  std::vector<double> values;     // rows x inputs, row-major
+  int inputs = 0;                // values per row: one per brain input, in config order
+  std::vector<long long> steps;  // the step column, echoed into the trace
+  std::vector<double> values;    // rows x inputs, row-major
   std::size_t rows() const { return steps.size(); }
   const double* row(std::size_t r) const { return values.data() + r * static_cast<std::size_t>(inputs); }
 };

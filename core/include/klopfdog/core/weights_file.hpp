@@ -25,6 +25,7 @@ void save_weights(const Network& network, const BrainConfig& config, const std::
 // truncated, of another version, or made for another network; the network is
 // then left exactly as it was.
 void load_weights(Network& network, const BrainConfig& config, const std::string& path);
-void parse_weights(Network& network, const BrainConfig& config, const std::string& text, const std::string& name);
+void parse_weights(Network& network, const BrainConfig& config, const std::string& text,
+                   const std::string& name);
 
 }  // namespace klopfdog::core

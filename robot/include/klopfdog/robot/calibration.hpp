@@ -20,8 +20,8 @@ struct TouchThreshold {
 struct BallCalibration {
   int cr_min = 150, cr_max = 230;  // YCrCb chroma box of the ball's colour (8-bit, 128 = grey)
   int cb_min = 120, cb_max = 190;
-  int min_pixels = 12;     // the detector ignores smaller blobs
-  double min_area = 0.0;   // the ball stimulus needs at least this fraction of the image
+  int min_pixels = 12;    // the detector ignores smaller blobs
+  double min_area = 0.0;  // the ball stimulus needs at least this fraction of the image
 };
 
 inline constexpr int kPostureCount = 5;

@@ -10,12 +10,23 @@ namespace ers7 {
 /* Joint order follows Tekkotsu's ERS7Info.h: each leg rotor, elevator, knee; legs
  * left front, right front, left back, right back; then head, tail and mouth. */
 enum Joint {
-  kLeftFrontRotor = 0, kLeftFrontElevator, kLeftFrontKnee,
-  kRightFrontRotor, kRightFrontElevator, kRightFrontKnee,
-  kLeftBackRotor, kLeftBackElevator, kLeftBackKnee,
-  kRightBackRotor, kRightBackElevator, kRightBackKnee,
-  kNeckTilt, kNeckPan, kNeckNod,
-  kTailTilt, kTailPan,
+  kLeftFrontRotor = 0,
+  kLeftFrontElevator,
+  kLeftFrontKnee,
+  kRightFrontRotor,
+  kRightFrontElevator,
+  kRightFrontKnee,
+  kLeftBackRotor,
+  kLeftBackElevator,
+  kLeftBackKnee,
+  kRightBackRotor,
+  kRightBackElevator,
+  kRightBackKnee,
+  kNeckTilt,
+  kNeckPan,
+  kNeckNod,
+  kTailTilt,
+  kTailPan,
   kMouth,
   kJointCount
 };
@@ -30,19 +41,19 @@ struct JointLimit {
   double max_deg;
 };
 static const JointLimit kJointLimits[kJointCount] = {
-    {-115.0, 130.0}, {-10.0, 88.0}, {-25.0, 122.0},  /* left front */
-    {-115.0, 130.0}, {-10.0, 88.0}, {-25.0, 122.0},  /* right front */
-    {-130.0, 115.0}, {-10.0, 88.0}, {-25.0, 122.0},  /* left back */
-    {-130.0, 115.0}, {-10.0, 88.0}, {-25.0, 122.0},  /* right back */
-    {-75.0, 0.0},    {-88.0, 88.0}, {-15.0, 45.0},   /* neck tilt, pan, nod */
-    {5.0, 60.0},     {-45.0, 45.0},                  /* tail tilt, pan */
-    {-55.0, -3.0},                                   /* mouth */
+    {-115.0, 130.0}, {-10.0, 88.0}, {-25.0, 122.0}, /* left front */
+    {-115.0, 130.0}, {-10.0, 88.0}, {-25.0, 122.0}, /* right front */
+    {-130.0, 115.0}, {-10.0, 88.0}, {-25.0, 122.0}, /* left back */
+    {-130.0, 115.0}, {-10.0, 88.0}, {-25.0, 122.0}, /* right back */
+    {-75.0, 0.0},    {-88.0, 88.0}, {-15.0, 45.0},  /* neck tilt, pan, nod */
+    {5.0, 60.0},     {-45.0, 45.0},                 /* tail tilt, pan */
+    {-55.0, -3.0},                                  /* mouth */
 };
 
 static const char* const kJointNames[kJointCount] = {
-    "lf_rotor", "lf_elevator", "lf_knee", "rf_rotor", "rf_elevator", "rf_knee",
-    "lb_rotor", "lb_elevator", "lb_knee", "rb_rotor", "rb_elevator", "rb_knee",
-    "neck_tilt", "neck_pan", "neck_nod", "tail_tilt", "tail_pan", "mouth"};
+    "lf_rotor",  "lf_elevator", "lf_knee",  "rf_rotor",  "rf_elevator", "rf_knee",
+    "lb_rotor",  "lb_elevator", "lb_knee",  "rb_rotor",  "rb_elevator", "rb_knee",
+    "neck_tilt", "neck_pan",    "neck_nod", "tail_tilt", "tail_pan",    "mouth"};
 
 /* Timing: joint commands and sensor samples come in 8 ms frames, four to a buffer,
  * so the robot delivers a sensor update and takes a command buffer every 32 ms. */

@@ -29,8 +29,8 @@ struct SensorSample {
   int back_rear_touch = 0;
   bool chin = false;
   double chest_distance_m = ers7::kChestIrMaxMm / 1000.0;  // chest IR
-  double head_near_distance_m = 0.5;                         // nose IR, near range
-  double head_far_distance_m = 1.5;                          // nose IR, far range
+  double head_near_distance_m = 0.5;                       // nose IR, near range
+  double head_far_distance_m = 1.5;                        // nose IR, far range
 };
 
 // The ball as the camera's detector saw it in the latest image.
@@ -59,7 +59,9 @@ struct SensorFrame {
   actions::Action action = actions::kNone;  // the action the body is carrying out
   bool action_finished = true;
 
-  const SensorSample& latest() const { return samples[static_cast<std::size_t>(sample_count > 0 ? sample_count - 1 : 0)]; }
+  const SensorSample& latest() const {
+    return samples[static_cast<std::size_t>(sample_count > 0 ? sample_count - 1 : 0)];
+  }
 };
 
 enum class Health : std::uint8_t { kUnconfigured, kConfigured, kRunning, kStopped, kFault, kShutDown };

@@ -50,11 +50,11 @@ static const double kMaxFrameChangeRad = 0.09;
 
 /* Trot gait: diagonal leg pairs swing together. */
 struct GaitParameters {
-  double period_s;     /* one full cycle of every leg */
-  double stride_m;     /* paw travel during stance, along the body */
-  double lift_m;       /* paw lift at the top of a swing */
-  double duty;         /* fraction of the cycle a paw is on the ground */
-  double ramp_cycles;  /* cycles to grow the stride from zero, or shrink it to zero */
+  double period_s;    /* one full cycle of every leg */
+  double stride_m;    /* paw travel during stance, along the body */
+  double lift_m;      /* paw lift at the top of a swing */
+  double duty;        /* fraction of the cycle a paw is on the ground */
+  double ramp_cycles; /* cycles to grow the stride from zero, or shrink it to zero */
 };
 
 GaitParameters default_gait();
@@ -116,9 +116,9 @@ class MotionGenerator {
   KeyPose segment_to_;
   int segment_frame_;
   int segment_frames_;
-  double gait_cycle_;      /* position within the cycle, 0..1 */
-  double gait_amplitude_;  /* 0 = standing still, 1 = full stride */
-  double gait_direction_;  /* +1 forward, -1 backward */
+  double gait_cycle_;     /* position within the cycle, 0..1 */
+  double gait_amplitude_; /* 0 = standing still, 1 = full stride */
+  double gait_direction_; /* +1 forward, -1 backward */
   long frames_in_motion_;
 };
 

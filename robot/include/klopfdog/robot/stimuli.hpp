@@ -22,7 +22,17 @@
 
 namespace klopfdog::hal {
 
-enum class Stimulus : int { kBall = 0, kHead, kBackFront, kBackMiddle, kBackRear, kBack, kChest, kChin, kCount };
+enum class Stimulus : int {
+  kBall = 0,
+  kHead,
+  kBackFront,
+  kBackMiddle,
+  kBackRear,
+  kBack,
+  kChest,
+  kChin,
+  kCount
+};
 inline constexpr int kStimulusCount = static_cast<int>(Stimulus::kCount);
 inline constexpr std::array<std::string_view, kStimulusCount> kStimulusNames{
     "ball", "head", "back_front", "back_middle", "back_rear", "back", "chest", "chin"};

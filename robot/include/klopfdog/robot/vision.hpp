@@ -56,7 +56,8 @@ class BallDetector {
 
  private:
   void reserve(cv::Size size);
-  int threshold_chroma(cv::Rect search);  // fills mask_ from ycrcb_, returns the number of ball-coloured pixels
+  int threshold_chroma(
+      cv::Rect search);  // fills mask_ from ycrcb_, returns the number of ball-coloured pixels
   BallObservation largest_blob(cv::Size size);
 
   BallColourRange range_;
@@ -71,7 +72,8 @@ class BallDetector {
 // The ERS-7 delivers a frame as three separate planes, Y, Cr and Cb (CV_8UC1, one
 // size). Writes the BGR image to `bgr`, reusing its buffer when it has that size.
 // `scratch` holds the merged YCrCb image between calls, so that nothing allocates.
-void ycrcb_planes_to_bgr(const cv::Mat& y, const cv::Mat& cr, const cv::Mat& cb, cv::Mat& bgr, cv::Mat& scratch);
+void ycrcb_planes_to_bgr(const cv::Mat& y, const cv::Mat& cr, const cv::Mat& cb, cv::Mat& bgr,
+                         cv::Mat& scratch);
 
 // Calibration: a frame with no ball in it, or a hint outside the image.
 class CalibrationError : public std::runtime_error {

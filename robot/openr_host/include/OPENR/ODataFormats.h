@@ -84,7 +84,8 @@ struct OCommandVectorData {
   }
   const OCommandInfo* GetInfo(int i) const { return &info[i]; }
   const OCommandData* GetData(int i) const {
-    return reinterpret_cast<const OCommandData*>(reinterpret_cast<const byte*>(&vectorInfo) + info[i].dataOffset);
+    return reinterpret_cast<const OCommandData*>(reinterpret_cast<const byte*>(&vectorInfo) +
+                                                 info[i].dataOffset);
   }
 };
 

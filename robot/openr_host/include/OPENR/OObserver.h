@@ -4,8 +4,8 @@
 #ifndef KLOPFDOG_OPENR_HOST_OOBSERVER_H
 #define KLOPFDOG_OPENR_HOST_OOBSERVER_H
 
-#include <OPENR/ObjcommTypes.h>
 #include <OPENR/OStatus.h>
+#include <OPENR/ObjcommTypes.h>
 
 namespace openr_host {
 struct Connection;

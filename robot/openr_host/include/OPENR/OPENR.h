@@ -17,14 +17,22 @@ struct OServiceEntry {
 
   OServiceEntry() : selector(UNDEF) {}
   OServiceEntry(const OID& o, Selector s) : oid(o), selector(s) {}
-  void Set(const OID& o, Selector s) { oid = o; selector = s; }
+  void Set(const OID& o, Selector s) {
+    oid = o;
+    selector = s;
+  }
   OID GetOID() const { return oid; }
   Selector GetSelector() const { return selector; }
   bool IsValid() const { return oid.IsValid() && selector != UNDEF; }
-  void MakeInvalid() { oid.MakeInvalid(); selector = UNDEF; }
+  void MakeInvalid() {
+    oid.MakeInvalid();
+    selector = UNDEF;
+  }
   bool operator==(const OServiceEntry& e) const { return oid == e.oid && selector == e.selector; }
   bool operator!=(const OServiceEntry& e) const { return !(*this == e); }
-  bool operator<(const OServiceEntry& e) const { return oid < e.oid || (oid == e.oid && selector < e.selector); }
+  bool operator<(const OServiceEntry& e) const {
+    return oid < e.oid || (oid == e.oid && selector < e.selector);
+  }
 };
 
 #endif

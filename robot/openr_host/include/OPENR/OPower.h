@@ -26,8 +26,15 @@ struct OPowerStatus {
   byte volume;
 
   OPowerStatus()
-      : robotStatus(0), batteryStatus(0), remainingCapacity(0), temperature(0), fullyChargedCapacity(0),
-        voltage(0), current(0), timeDif(0), volume(0) {}
+      : robotStatus(0),
+        batteryStatus(0),
+        remainingCapacity(0),
+        temperature(0),
+        fullyChargedCapacity(0),
+        voltage(0),
+        current(0),
+        timeDif(0),
+        volume(0) {}
 };
 
 #endif

@@ -4,8 +4,8 @@
 #ifndef KLOPFDOG_OPENR_HOST_OSUBJECT_H
 #define KLOPFDOG_OPENR_HOST_OSUBJECT_H
 
-#include <OPENR/ObjcommTypes.h>
 #include <OPENR/OStatus.h>
+#include <OPENR/ObjcommTypes.h>
 #include <OPENR/RCRegion.h>
 
 namespace openr_host {

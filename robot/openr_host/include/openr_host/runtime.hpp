@@ -22,22 +22,30 @@
 namespace openr_host {
 
 enum class CallKind {
-  kInit, kStart, kStop, kDestroy, kMotorPowerOn, kMotorPowerOff, kSetJointGain, kEnableJointGain,
-  kDisableJointGain, kCommandBuffer
+  kInit,
+  kStart,
+  kStop,
+  kDestroy,
+  kMotorPowerOn,
+  kMotorPowerOff,
+  kSetJointGain,
+  kEnableJointGain,
+  kDisableJointGain,
+  kCommandBuffer
 };
 const char* call_name(CallKind kind);
 
 struct Call {
   CallKind kind;
-  int joint;            // ers7::Joint for the gain calls, -1 otherwise
-  std::int64_t cycle;   // the runtime's 32 ms cycle when it happened
+  int joint;           // ers7::Joint for the gain calls, -1 otherwise
+  std::int64_t cycle;  // the runtime's 32 ms cycle when it happened
 };
 
 struct RuntimeConfig {
   std::string connect_cfg;        // path of CONNECT.CFG
   int listen_port_override = -1;  // -1: the port the object asks for; 0: any free port; else that port
   std::size_t call_log_capacity = 1 << 16;
-  bool log_to_stderr = true;      // OSYSLOG / OSYSPRINT output
+  bool log_to_stderr = true;  // OSYSLOG / OSYSPRINT output
 };
 
 struct Impl;  // the runtime's insides (src/internal.hpp)
@@ -52,10 +60,16 @@ class Runtime {
   void add_object(const ObjectType& type);
   void init();   // makes the objects, DoInit on each, then wires CONNECT.CFG
   void start();  // DoStart on each
-  void boot() { init(); start(); }
+  void boot() {
+    init();
+    start();
+  }
   void stop();     // DoStop on each
   void destroy();  // DoDestroy on each, and deletes them
-  void shutdown() { stop(); destroy(); }
+  void shutdown() {
+    stop();
+    destroy();
+  }
 
   // One 32 ms cycle: sockets, the effector plays a buffer, the sensor frame (and a
   // camera layer when due) goes to ready observers, the effector asks for more.

@@ -16,8 +16,21 @@ namespace openr_host {
 enum class PrimitiveKind { kJoint, kSensor, kCamera };
 
 enum class SensorChannel : int {
-  kAccelForward = 0, kAccelLeft, kAccelUp, kChestIr, kHeadTouch, kBackFrontTouch, kBackMiddleTouch,
-  kBackRearTouch, kChin, kHeadNearIr, kHeadFarIr, kPawLeftFront, kPawRightFront, kPawLeftBack, kPawRightBack,
+  kAccelForward = 0,
+  kAccelLeft,
+  kAccelUp,
+  kChestIr,
+  kHeadTouch,
+  kBackFrontTouch,
+  kBackMiddleTouch,
+  kBackRearTouch,
+  kChin,
+  kHeadNearIr,
+  kHeadFarIr,
+  kPawLeftFront,
+  kPawRightFront,
+  kPawLeftBack,
+  kPawRightBack,
   kCount
 };
 inline constexpr int kSensorChannelCount = static_cast<int>(SensorChannel::kCount);

@@ -33,7 +33,7 @@ inline constexpr SceneColour kBallPink{1.0f, 0.35f, 0.65f};
 struct CameraPose {
   SceneVector position;
   SceneVector forward{1.0, 0.0, 0.0};  // unit vector along the optical axis
-  SceneVector up{0.0, 0.0, 1.0};       // unit vector, the image's up; need not be exactly orthogonal to forward
+  SceneVector up{0.0, 0.0, 1.0};  // unit vector, the image's up; need not be exactly orthogonal to forward
 };
 
 struct SceneBall {
@@ -54,7 +54,8 @@ struct SceneBox {
 
 struct SceneFloor {
   SceneColour colour{0.55f, 0.55f, 0.55f};
-  SceneColour second_colour{0.45f, 0.45f, 0.45f};  // of a checkerboard; the same as `colour` for a plain floor
+  SceneColour second_colour{0.45f, 0.45f,
+                            0.45f};  // of a checkerboard; the same as `colour` for a plain floor
   double tile_size = 0.2;
 };
 
@@ -62,9 +63,10 @@ struct CameraScene {
   CameraPose camera;
   SceneBall ball;
   SceneFloor floor;
-  std::vector<SceneBox> boxes;  // walls, and the dog's own legs and body if wanted; refill with clear() + push_back,
-                                // which keeps the vector's capacity, so the frame path does not allocate
-  double light_level = 1.0;     // scales the room's light: 1 is the normal room, 0.5 a dim one
+  std::vector<SceneBox>
+      boxes;  // walls, and the dog's own legs and body if wanted; refill with clear() + push_back,
+              // which keeps the vector's capacity, so the frame path does not allocate
+  double light_level = 1.0;  // scales the room's light: 1 is the normal room, 0.5 a dim one
 };
 
 inline constexpr double kNearClip = 0.01;  // metres: the camera sees nothing closer than 1 cm
@@ -100,7 +102,8 @@ class CameraRenderer {
 // False only when the ball cannot appear in the image: it is hidden, or it lies (with
 // a margin of a few pixels) wholly outside the view frustum. A simulator may then
 // skip the render and report "no ball". Occlusion is not considered (conservative).
-bool ball_may_be_visible(const CameraScene& scene, cv::Size image = {ers7::kCameraWidth, ers7::kCameraHeight});
+bool ball_may_be_visible(const CameraScene& scene,
+                         cv::Size image = {ers7::kCameraWidth, ers7::kCameraHeight});
 
 // The pixels the ball can cover: the bounding box of the sphere's projection, widened
 // by `margin_px` and clipped to the image; the whole image when the ball is too close

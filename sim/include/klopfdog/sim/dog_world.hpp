@@ -51,9 +51,9 @@ struct BodyState {
 };
 
 struct NoseCameraPose {
-  Vec3 position;           // the nose camera, on the front of the head
-  Vec3 forward{1, 0, 0};   // optical axis: the head's forward axis
-  Vec3 up{0, 0, 1};        // the head's up axis
+  Vec3 position;          // the nose camera, on the front of the head
+  Vec3 forward{1, 0, 0};  // optical axis: the head's forward axis
+  Vec3 up{0, 0, 1};       // the head's up axis
 };
 
 struct SensorFrame {

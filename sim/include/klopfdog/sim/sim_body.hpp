@@ -23,7 +23,7 @@ struct SimBodyConfig {
   hal::Calibration calibration;
   motion::Motion initial_motion = motion::kStand;  // kLie starts the dog lying down
   actions::ActionTiming timing = actions::default_timing();
-  bool camera = true;        // render and detect at camera_fps; false: the ball is never seen
+  bool camera = true;  // render and detect at camera_fps; false: the ball is never seen
   int camera_fps = ers7::kCameraFps;
   double fall_tilt_cos = 0.5;  // fallen when the torso's up axis is more than 60 degrees from vertical
 };
@@ -34,7 +34,7 @@ struct GroundTruth {
   Vec3 ball_position;
   bool ball_visible = false;
   double time_s = 0.0;
-  int renders = 0;        // camera frames rendered so far
+  int renders = 0;          // camera frames rendered so far
   int skipped_renders = 0;  // camera frames skipped because the ball could not be in view
 };
 

@@ -45,27 +45,28 @@ struct LinkHealth {
   double round_trip_ms = -1.0;       // the last heartbeat's; -1 before any
   double round_trip_mean_ms = -1.0;  // over every pong this run
   long long pongs = 0;
-  long long frames_received = 0;     // robot -> PC frames accepted
-  long long frames_lost = 0;         // robot -> PC sequence numbers skipped (never seen)
+  long long frames_received = 0;  // robot -> PC frames accepted
+  long long frames_lost = 0;      // robot -> PC sequence numbers skipped (never seen)
   long long sensor_frames = 0;
-  long long camera_images = 0;       // complete images reassembled
-  long long balls_seen = 0;          // images in which the detector saw the ball
-  long long connects = 0;            // sessions established
-  long long reconnects = 0;          // sessions after the first
+  long long camera_images = 0;  // complete images reassembled
+  long long balls_seen = 0;     // images in which the detector saw the ball
+  long long connects = 0;       // sessions established
+  long long reconnects = 0;     // sessions after the first
   long long rejected_malformed = 0, rejected_crc = 0, rejected_unauthenticated = 0, rejected_replayed = 0,
             rejected_invalid = 0;
-  long long robot_rejected = 0;      // the robot's own count, from its pongs and health
+  long long robot_rejected = 0;  // the robot's own count, from its pongs and health
   long long bytes_received = 0;
   long long bytes_sent = 0;
   int camera_width = 0, camera_height = 0, camera_fps = 0;
-  std::string last_problem;          // why the link last went down, or ""
+  std::string last_problem;  // why the link last went down, or ""
   // The robot's own health report (sent every 256 ms and on every change): -1 before the first.
   int robot_battery_percent = -1;
   double robot_temperature_c = -1.0;
   bool robot_battery_low = false, robot_over_temperature = false, robot_paused = false, robot_fallen = false;
 
   long long rejected() const {
-    return rejected_malformed + rejected_crc + rejected_unauthenticated + rejected_replayed + rejected_invalid;
+    return rejected_malformed + rejected_crc + rejected_unauthenticated + rejected_replayed +
+           rejected_invalid;
   }
 };
 
