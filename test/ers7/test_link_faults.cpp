@@ -51,6 +51,18 @@ struct Controller {
   }
 };
 
+// The PC's side as the body process has it: the backend, configured and started on
+// `port`, and the controller that drives it.
+struct Pc {
+  explicit Pc(ers7_link::Ers7BodyConfig config) : body(std::move(config)), controller(body) {
+    body.configure();
+    body.start();
+  }
+  Pc(int port, const std::vector<std::uint8_t>& key) : Pc(pc_config(port, key)) {}
+  ers7_link::Ers7Body body;
+  Controller controller;
+};
+
 bool walking(test::EmulatedDog& d) { return d.body->executor().motion().walking(); }
 bool running(test::EmulatedDog& d) { return d.body->state() == openr::kRunning; }
 
@@ -65,10 +77,8 @@ TEST(Ers7Link, TheBackendDrivesTheDogAndSeesTheBallAtTheDefaultCameraSetting) {
   });  // held up to the nose
   ers7_link::Ers7BodyConfig config = pc_config(dog.port(), key);
   config.camera_fps = 8;  // the defaults: 8 fps of the 104 x 80 layer
-  ers7_link::Ers7Body body(config);
-  body.configure();
-  body.start();
-  Controller controller(body);
+  Pc pc(config);
+  auto& [body, controller] = pc;
   const long bytes_before = dog.with([](test::EmulatedDog& d) { return d.body->transport().bytes_sent(); });
   const auto started = Clock::now();
   controller.run(3s, actions::kNone);
@@ -104,10 +114,8 @@ TEST(Ers7Link, TheRobotsBatteryAndTemperatureReachThePc) {
   const auto key = test::test_key();
   test::WallDog dog(key);
   ASSERT_TRUE(dog.wait_until(running, 8s));
-  ers7_link::Ers7Body body(pc_config(dog.port(), key));
-  body.configure();
-  body.start();
-  Controller controller(body);
+  Pc pc(dog.port(), key);
+  auto& [body, controller] = pc;
   controller.run(700ms, actions::kNone);
   EXPECT_EQ(body.link_health().robot_battery_percent, 100);
   EXPECT_FALSE(body.link_health().robot_battery_low);
@@ -128,10 +136,8 @@ TEST(Ers7Link, ALossyLinkDropsDuplicatesDelaysAndReordersFramesAndTheSessionHold
   test::WallDog dog(key);
   test::FaultProxy proxy(dog.port());
   ASSERT_TRUE(dog.wait_until(running, 8s));
-  ers7_link::Ers7Body body(pc_config(proxy.port(), key));
-  body.configure();
-  body.start();
-  Controller controller(body);
+  Pc pc(proxy.port(), key);
+  auto& [body, controller] = pc;
   controller.run(500ms, actions::kNone);
   ASSERT_EQ(body.link_health().state, ers7_link::LinkState::kUp);
   // The PC sends about 20 frames a second, the dog over 40: more duplicates towards the dog, so that some
@@ -158,10 +164,8 @@ TEST(Ers7Link, ACutLinkHaltsTheDogWithin500msAndItCarriesOnAfterReconnecting) {
   test::WallDog dog(key);
   test::FaultProxy proxy(dog.port());
   ASSERT_TRUE(dog.wait_until(running, 8s));
-  ers7_link::Ers7Body body(pc_config(proxy.port(), key));
-  body.configure();
-  body.start();
-  Controller controller(body);
+  Pc pc(proxy.port(), key);
+  auto& [body, controller] = pc;
   controller.run(2s, actions::kForward);
   ASSERT_TRUE(dog.with(walking));
   const auto cut_at = Clock::now();
@@ -197,10 +201,8 @@ TEST(Ers7Link, ARestartOfTheRobotOrOfThePcIsSurvived) {
   test::FaultProxy proxy(dog->port());
   ASSERT_TRUE(dog->wait_until(running, 8s));
   {
-    ers7_link::Ers7Body body(pc_config(proxy.port(), key));
-    body.configure();
-    body.start();
-    Controller controller(body);
+    Pc pc(proxy.port(), key);
+    auto& [body, controller] = pc;
     controller.run(1s, actions::kForward);
     ASSERT_TRUE(dog->with(walking));
     // The robot reboots: a new object, a new port behind the same address.
@@ -217,10 +219,8 @@ TEST(Ers7Link, ARestartOfTheRobotOrOfThePcIsSurvived) {
     EXPECT_TRUE(dog->with(walking));
   }
   // The PC's body process restarts: a new session with the same dog.
-  ers7_link::Ers7Body body(pc_config(proxy.port(), key));
-  body.configure();
-  body.start();
-  Controller controller(body);
+  Pc pc(proxy.port(), key);
+  auto& [body, controller] = pc;
   controller.run(2s, actions::kBackward);
   EXPECT_EQ(dog->with([](test::EmulatedDog& d) { return d.body->transport().sessions(); }), 2);
   EXPECT_EQ(dog->with([](test::EmulatedDog& d) { return d.body->executor().current(); }), actions::kBackward);
@@ -253,10 +253,8 @@ TEST(Ers7Link, BadInputIsRejectedAndCountedAndNeitherSideFalters) {
   test::WallDog dog(key);
   test::FaultProxy proxy(dog.port());
   ASSERT_TRUE(dog.wait_until(running, 8s));
-  ers7_link::Ers7Body body(pc_config(proxy.port(), key));
-  body.configure();
-  body.start();
-  Controller controller(body);
+  Pc pc(proxy.port(), key);
+  auto& [body, controller] = pc;
   controller.run(1500ms, actions::kForward);
   ASSERT_TRUE(dog.with(walking));
   const auto rejected = [&](openr::RejectReason r) {
@@ -342,10 +340,8 @@ TEST(Ers7Link, APcWithoutTheKeyIsRefusedAndDisconnected) {
             1);
   EXPECT_EQ(dog.with([](test::EmulatedDog& d) { return d.body->transport().sessions(); }), 0);
   // And the real PC gets in afterwards.
-  ers7_link::Ers7Body body(pc_config(dog.port(), key));
-  body.configure();
-  body.start();
-  Controller controller(body);
+  Pc pc(dog.port(), key);
+  auto& [body, controller] = pc;
   controller.run(1500ms, actions::kNone);
   EXPECT_EQ(body.link_health().state, ers7_link::LinkState::kUp);
 }
