@@ -50,6 +50,7 @@ struct Options {
   Pace pace = Pace::kLockstep;
   double seconds = 0.0;
   std::string dog, lcm_url, calibration;
+  hal::Calibration calibration_values;  // read from `calibration` while parsing: a bad file is bad input
   std::uint64_t seed = 1;
   bool lie = false;
   bool camera = true;
@@ -79,6 +80,7 @@ Options parse(cli::Arguments& args) {
   o.dog = args.option("dog", "");
   o.lcm_url = args.option("lcm-url", "");
   o.calibration = args.option("calibration", "");
+  if (!o.calibration.empty()) o.calibration_values = hal::load_calibration(o.calibration);
   o.seed = std::stoull(args.option("seed", "1"));
   o.lie = args.flag("lie");
   o.camera = !args.flag("no-camera");
@@ -162,9 +164,7 @@ class BodyProcess {
               {[this](const lcmt_action_command& c) { on_command(c); },
                [this](const lcmt_trainer_command& c) { backend_.trainer(c); }}) {}
 
-  static hal::Calibration calibration(const Options& options) {
-    return options.calibration.empty() ? hal::Calibration{} : hal::load_calibration(options.calibration);
-  }
+  static hal::Calibration calibration(const Options& options) { return options.calibration_values; }
 
   int run() {
     const auto start = Clock::now();
@@ -259,58 +259,45 @@ class BodyProcess {
   Clock::time_point next_heartbeat_;
 };
 
+// Builds the body the options name, runs it until stopped and shuts it down.
+int run_body(const Options& options) {
+  bridge::Transport transport(bridge::resolve_lcm_url(options.lcm_url));
+  std::unique_ptr<sim::SimBody> sim_body;
+  std::unique_ptr<body::Ers7Backend> ers7;
+  std::unique_ptr<Backend> backend;
+  if (options.ers7) {
+    ers7 = std::make_unique<body::Ers7Backend>(options.robot, transport, options.dog);
+    const auto started = Clock::now();
+    backend.reset(new Backend{
+        ers7->body(), [&](const lcmt_trainer_command& c) { ers7->annotate(c); },
+        [started] { return std::chrono::duration<double>(Clock::now() - started).count(); }, ers7.get()});
+  } else {
+    sim::SimBodyConfig config;
+    config.world.seed = options.seed;
+    config.camera = options.camera;
+    config.calibration = options.calibration_values;
+    if (options.lie) config.initial_motion = motion::kLie;
+    sim_body = std::make_unique<sim::SimBody>(config);
+    sim::SimBody& sim = *sim_body;
+    backend.reset(new Backend{sim, [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); },
+                              [&sim] { return sim.ground_truth().time_s; }});
+  }
+  hal::Body& body = backend->body;
+  body.configure();
+  body.start();
+  BodyProcess process(options, *backend, transport);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const int code = process.run();
+  body.shutdown();
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::fputs(usage().c_str(), stdout);
-      return cli::kExitOk;
-    }
-    const Options options = parse(args);
-    bridge::Transport transport(bridge::resolve_lcm_url(options.lcm_url));
-    std::unique_ptr<sim::SimBody> sim_body;
-    std::unique_ptr<body::Ers7Backend> ers7;
-    std::unique_ptr<Backend> backend;
-    if (options.ers7) {
-      ers7 = std::make_unique<body::Ers7Backend>(options.robot, transport, options.dog);
-      const auto started = Clock::now();
-      backend.reset(new Backend{
-          ers7->body(), [&](const lcmt_trainer_command& c) { ers7->annotate(c); },
-          [started] { return std::chrono::duration<double>(Clock::now() - started).count(); }, ers7.get()});
-    } else {
-      sim::SimBodyConfig config;
-      config.world.seed = options.seed;
-      config.camera = options.camera;
-      config.calibration = BodyProcess::calibration(options);
-      if (options.lie) config.initial_motion = motion::kLie;
-      sim_body = std::make_unique<sim::SimBody>(config);
-      sim::SimBody& sim = *sim_body;
-      backend.reset(new Backend{sim,
-                                [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); },
-                                [&sim] { return sim.ground_truth().time_s; }});
-    }
-    hal::Body& body = backend->body;
-    body.configure();
-    body.start();
-    BodyProcess process(options, *backend, transport);
-    std::signal(SIGINT, request_stop);
-    std::signal(SIGTERM, request_stop);
-    const int code = process.run();
-    body.shutdown();
-    return code;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog body: %s\n%s", error.what(), usage().c_str());
-    return cli::kExitBadInput;
-  } catch (const core::ConfigError& error) {
-    std::fprintf(stderr, "klopfdog body: %s\n", error.what());
-    return cli::kExitBadInput;
-  } catch (const bridge::TransportError& error) {
-    std::fprintf(stderr, "klopfdog body: %s\n", error.what());
-    return cli::kExitFailure;
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "klopfdog body: a number was expected (%s)\n%s", error.what(), usage().c_str());
-    return cli::kExitBadInput;
-  }
+  return cli::run_command("klopfdog body", usage(), argc, argv, [](cli::Arguments& args) -> cli::Job {
+    const auto options = parse(args);
+    return [options] { return run_body(options); };
+  });
 }

@@ -253,47 +253,31 @@ Options parse(cli::Arguments& args) {
 
 }  // namespace
 
+// The configuration, the study sets and a weights file to start from are read and
+// checked before the brain listens: any problem with them is bad input.
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  Options options;
-  std::optional<core::BrainConfig> config;
-  std::optional<core::StudySets> sets;
-  bool start_from_weights = false;
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
-    options = parse(args);
+  return cli::run_command("klopfdog brain", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
+    const auto options = parse(args);
+    std::optional<core::BrainConfig> config;
+    std::optional<core::StudySets> sets;
     if (!options.study_sets_path.empty())
       sets = load_study_sets_for_body(options.study_sets_path);
     else
       config = load_config_for_body(options.config_path);
-    if (!options.weights_path.empty() && options.replay_log.empty() &&
-        std::filesystem::exists(options.weights_path)) {
-      core::Network check(*config);  // refuse a bad file now, with exit 2, before anything runs
+    const bool start_from_weights = !options.weights_path.empty() && options.replay_log.empty() &&
+                                    std::filesystem::exists(options.weights_path);
+    if (start_from_weights) {
+      core::Network check(*config);
       core::load_weights(check, *config, options.weights_path);
-      start_from_weights = true;
       std::fprintf(stderr, "klopfdog brain: starting from the weights in %s\n", options.weights_path.c_str());
     }
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog brain: %s\n\n%s", error.what(), kUsage);
-    return cli::kExitBadInput;
-  } catch (const core::ConfigError& error) {
-    std::fprintf(stderr, "klopfdog brain: %s\n", error.what());
-    return cli::kExitBadInput;
-  } catch (const std::exception& error) {  // a bad weights file, a bad number
-    std::fprintf(stderr, "klopfdog brain: %s\n", error.what());
-    return cli::kExitBadInput;
-  }
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  try {
-    if (!options.replay_log.empty())
-      return replay(options, config ? &*config : nullptr, sets ? &*sets : nullptr);
-    return run_live(options, config ? &*config : nullptr, sets ? &*sets : nullptr, start_from_weights);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "klopfdog brain: %s\n", error.what());
-    return cli::kExitFailure;
-  }
+    return [options, config, sets, start_from_weights] {
+      std::signal(SIGINT, request_stop);
+      std::signal(SIGTERM, request_stop);
+      const auto* brain = config ? &*config : nullptr;
+      const auto* study = sets ? &*sets : nullptr;
+      if (!options.replay_log.empty()) return replay(options, brain, study);
+      return run_live(options, brain, study, start_from_weights);
+    };
+  });
 }

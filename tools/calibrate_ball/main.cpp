@@ -26,34 +26,30 @@ std::optional<cv::Rect> parse_region(const std::string& text) {
 }
 }  // namespace
 
+// Reading the image, fitting the range and merging it into the file all depend on
+// the inputs, so all of it is checked before the job, which reports the result.
 int main(int argc, char** argv) {
   using namespace klopfdog;
-  cli::Arguments args(argc, argv);
-  std::string image_path;
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
-    const std::string out_path = args.option("out", "calibration.yaml");
-    const auto region = parse_region(args.option("region", ""));
-    const auto files = args.positional();
-    if (files.size() != 1) throw cli::UsageError("give one IMAGE.png");
-    image_path = files[0];
-    const cv::Mat frame = cv::imread(image_path, cv::IMREAD_COLOR);
-    if (frame.empty()) {
-      std::fprintf(stderr, "klopfdog calibrate-ball: %s: cannot read the image\n", image_path.c_str());
-      return cli::kExitBadInput;
-    }
-    const vision::BallColourRange range = vision::calibrate_ball_colour(frame, region);
-    vision::save_ball_calibration(out_path, range);
-    std::printf("ball: cr %d..%d, cb %d..%d, min_pixels %d -> %s\n", range.cr_min, range.cr_max, range.cb_min,
-                range.cb_max, range.min_pixels, out_path.c_str());
-    return cli::kExitOk;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog calibrate-ball: %s\n%s", error.what(), kUsage);
-  } catch (const vision::CalibrationError& error) {
-    std::fprintf(stderr, "klopfdog calibrate-ball: %s: %s\n", image_path.c_str(), error.what());
-  }
-  return cli::kExitBadInput;
+  return cli::run_command(
+      "klopfdog calibrate-ball", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
+        const std::string out_path = args.option("out", "calibration.yaml");
+        const auto region = parse_region(args.option("region", ""));
+        const auto files = args.positional();
+        if (files.size() != 1) throw cli::UsageError("give one IMAGE.png");
+        const std::string& image_path = files[0];
+        const cv::Mat frame = cv::imread(image_path, cv::IMREAD_COLOR);
+        if (frame.empty()) throw std::runtime_error(image_path + ": cannot read the image");
+        vision::BallColourRange range;
+        try {
+          range = vision::calibrate_ball_colour(frame, region);
+          vision::save_ball_calibration(out_path, range);
+        } catch (const vision::CalibrationError& error) {
+          throw std::runtime_error(image_path + ": " + error.what());
+        }
+        return [range, out_path] {
+          std::printf("ball: cr %d..%d, cb %d..%d, min_pixels %d -> %s\n", range.cr_min, range.cr_max,
+                      range.cb_min, range.cb_max, range.min_pixels, out_path.c_str());
+          return cli::kExitOk;
+        };
+      });
 }

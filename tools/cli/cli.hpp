@@ -2,6 +2,7 @@
 // codes every command uses.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,16 @@ class UsageError : public std::exception {
  private:
   std::string message_;
 };
+
+// What a command does once its arguments and inputs have been read.
+using Job = std::function<int()>;
+
+// The main() of every command, so that all of them exit alike (README "Commands"):
+// `--help` prints `usage` (exit 0). `prepare` reads the arguments and every input
+// and returns the job; whatever it throws is bad input: the message goes to stderr
+// (with the usage for a UsageError or a bad number) and the exit is 2, nothing having
+// run. Whatever the job throws is a failure at run time: the message, exit 1.
+int run_command(const char* name, const std::string& usage, int argc, char** argv,
+                const std::function<Job(Arguments&)>& prepare);
 
 }  // namespace klopfdog::cli

@@ -67,64 +67,60 @@ bool only(const std::vector<int>& selected, int action) {
   return true;
 }
 
+const char* const kButtons[] = {"back_front", "back_middle", "back_rear"};
+
+// Pairs each button with its action's US until the button alone triggers the action,
+// as a person would, and says how it went.
+int train_like_a_person(const core::BrainConfig& config, unsigned seed, const std::string& path) {
+  Trainee dog(config);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> lead_s(0.1, 0.3);
+  std::printf("klopfdog demo: %s model, period %d ms, theta %.2f (%s)\n", core::model_name(config.model),
+              config.period_ms, config.threshold, path.c_str());
+  int conditioned = 0;
+  for (std::size_t j = 0; j < config.neurons.size(); ++j) {
+    const int button = config.input_index(kButtons[j]);
+    const int us = config.input_index(config.neurons[j].us);
+    int pairings = 0;
+    bool works = false;
+    while (!works && pairings < 10) {
+      ++pairings;
+      const auto lead = static_cast<std::int64_t>(lead_s(random) * 1e6);
+      dog.live({{button, 0, lead + 1000000}, {us, lead, lead + 1000000}}, lead + 3000000);
+      Trainee probe = dog;  // the person tries the button on its own
+      works = only(probe.live({{button, 0, 1000000}}, 2000000), static_cast<int>(j));
+    }
+    std::printf("  %-11s -> %-8s %s after %d pairing%s (net weight %.3f)\n", kButtons[j],
+                config.neurons[j].action.c_str(), works ? "conditioned" : "NOT conditioned", pairings,
+                pairings == 1 ? "" : "s", dog.network().net_weight(static_cast<int>(j), button));
+    conditioned += works ? 1 : 0;
+  }
+  std::printf("  %.1f s of training in %lld brain steps\n", static_cast<double>(dog.now()) * 1e-6,
+              dog.network().steps());
+  if (conditioned == static_cast<int>(config.neurons.size())) {
+    std::puts("klopfdog demo: all three buttons conditioned; each button alone now triggers its action");
+    return cli::kExitOk;
+  }
+  std::puts("klopfdog demo: training failed");
+  return cli::kExitFailure;
+}
+
 }  // namespace
 
+// Reading the configuration is the input; training the dog is the job.
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::puts("usage: klopfdog demo [--config BRAIN.yaml] [--seed N]");
-      return cli::kExitOk;
-    }
+  const std::string usage = "usage: klopfdog demo [--config BRAIN.yaml] [--seed N]\n";
+  return cli::run_command("klopfdog demo", usage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto path = args.option("config", std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml");
     const unsigned seed = static_cast<unsigned>(std::stoul(args.option("seed", "1")));
     args.positional();
     const auto config = core::load_brain_config(path);
-    const char* buttons[] = {"back_front", "back_middle", "back_rear"};
-    if (config.neurons.size() > 3)
+    if (config.neurons.size() > std::size(kButtons))
       throw cli::UsageError("the demo trains at most three actions, one per back button");
     for (std::size_t j = 0; j < config.neurons.size(); ++j) {
-      if (config.input_index(buttons[j]) < 0)
-        throw cli::UsageError(std::string("the config has no input ") + buttons[j]);
+      if (config.input_index(kButtons[j]) < 0)
+        throw cli::UsageError(std::string("the config has no input ") + kButtons[j]);
     }
-
-    Trainee dog(config);
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> lead_s(0.1, 0.3);
-    std::printf("klopfdog demo: %s model, period %d ms, theta %.2f (%s)\n", core::model_name(config.model),
-                config.period_ms, config.threshold, path.c_str());
-    int conditioned = 0;
-    for (std::size_t j = 0; j < config.neurons.size(); ++j) {
-      const int button = config.input_index(buttons[j]);
-      const int us = config.input_index(config.neurons[j].us);
-      int pairings = 0;
-      bool works = false;
-      while (!works && pairings < 10) {
-        ++pairings;
-        const auto lead = static_cast<std::int64_t>(lead_s(random) * 1e6);
-        dog.live({{button, 0, lead + 1000000}, {us, lead, lead + 1000000}}, lead + 3000000);
-        Trainee probe = dog;  // the person tries the button on its own
-        works = only(probe.live({{button, 0, 1000000}}, 2000000), static_cast<int>(j));
-      }
-      std::printf("  %-11s -> %-8s %s after %d pairing%s (net weight %.3f)\n", buttons[j],
-                  config.neurons[j].action.c_str(), works ? "conditioned" : "NOT conditioned", pairings,
-                  pairings == 1 ? "" : "s", dog.network().net_weight(static_cast<int>(j), button));
-      conditioned += works ? 1 : 0;
-    }
-    std::printf("  %.1f s of training in %lld brain steps\n", static_cast<double>(dog.now()) * 1e-6,
-                dog.network().steps());
-    if (conditioned == static_cast<int>(config.neurons.size())) {
-      std::puts("klopfdog demo: all three buttons conditioned; each button alone now triggers its action");
-      return cli::kExitOk;
-    }
-    std::puts("klopfdog demo: training failed");
-    return cli::kExitFailure;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog demo: %s\n", error.what());
-  } catch (const core::ConfigError& error) {
-    std::fprintf(stderr, "klopfdog demo: %s\n", error.what());
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "klopfdog demo: %s\n", error.what());
-  }
-  return cli::kExitBadInput;
+    return [config, seed, path] { return train_like_a_person(config, seed, path); };
+  });
 }

@@ -63,12 +63,7 @@ struct Options {
 volatile std::sig_atomic_t stop_requested = 0;
 void request_stop(int) { stop_requested = 1; }
 
-Options parse(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  if (args.flag("help")) {
-    std::fputs(kUsage, stdout);
-    std::exit(cli::kExitOk);
-  }
+Options parse(cli::Arguments& args) {
   Options o;
   o.seconds = std::stod(args.option("seconds", "0"));
   o.port = std::stoi(args.option("port", std::to_string(o.port)));
@@ -272,13 +267,9 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse(argc, argv));
-  } catch (const cli::UsageError& e) {
-    std::fprintf(stderr, "klopfdog ers7-emulator: %s\n%s", e.what(), kUsage);
-    return cli::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "klopfdog ers7-emulator: %s\n", e.what());
-    return cli::kExitFailure;
-  }
+  return cli::run_command("klopfdog ers7-emulator", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
+    const auto options = parse(args);
+    (void)link_config(options);  // a bad key file is bad input: refused before the dog starts
+    return [options] { return run(options); };
+  });
 }

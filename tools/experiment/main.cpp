@@ -87,15 +87,38 @@ study::StudyConfig read_config(cli::Arguments& args) {
   return config;
 }
 
+// Runs the subjects of one shard (or all) and writes the CSV, or the whole report.
+int run_experiment(const study::StudyConfig& config, const std::vector<int>& subjects, int jobs,
+                   const std::string& out, const std::string& shard_text) {
+  tools::ProgressBar bar("klopfdog experiment: subjects");
+  const auto rows =
+      study::run_subjects(config, subjects, jobs, [&](int done, int total) { bar.update(done, total); });
+  bar.finish();
+  if (!shard_text.empty()) {
+    std::filesystem::create_directories(out);
+    tools::write_csv(rows, out + "/trials.csv");
+    std::printf("klopfdog experiment: shard %s: %zu subjects, %zu trials in %s/trials.csv\n",
+                shard_text.c_str(), subjects.size(), rows.size(), out.c_str());
+    return cli::kExitOk;
+  }
+  const auto paths = tools::write_outputs(rows, out);
+  const auto summary = study::summarise(rows);
+  std::printf("klopfdog experiment: %d subjects, %zu trials; report %s\n", summary.subjects, rows.size(),
+              paths.report.c_str());
+  for (std::size_t s = 0; s < 2; ++s) {
+    const auto& t = summary.training[s];
+    if (t.trials > 0) {
+      std::printf("  %-9s training: %d/%d tasks passed, %.1f s (sd %.1f) to finish\n", study::kSets[s],
+                  t.successes, t.trials, t.mean, t.sd);
+    }
+  }
+  return paths.plotted ? cli::kExitOk : cli::kExitFailure;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
+  return cli::run_command("klopfdog experiment", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto config = read_config(args);
     int shard = 1, shards = 1;
     const auto shard_text = args.option("shard", "");
@@ -104,42 +127,9 @@ int main(int argc, char** argv) {
     const auto out = args.option("out", "study");
     args.positional();
     if (jobs < 1 || jobs > 256) throw cli::UsageError("--jobs must be from 1 to 256");
-
     study::check_configs(config);
     const auto subjects = study::shard_subjects(config.subjects, shard, shards);
     if (subjects.empty()) throw cli::UsageError("shard " + shard_text + " holds no subjects");
-    tools::ProgressBar bar("klopfdog experiment: subjects");
-    const auto rows =
-        study::run_subjects(config, subjects, jobs, [&](int done, int total) { bar.update(done, total); });
-    bar.finish();
-    if (!shard_text.empty()) {
-      std::filesystem::create_directories(out);
-      tools::write_csv(rows, out + "/trials.csv");
-      std::printf("klopfdog experiment: shard %s: %zu subjects, %zu trials in %s/trials.csv\n",
-                  shard_text.c_str(), subjects.size(), rows.size(), out.c_str());
-      return cli::kExitOk;
-    }
-    const auto paths = tools::write_outputs(rows, out);
-    const auto summary = study::summarise(rows);
-    std::printf("klopfdog experiment: %d subjects, %zu trials; report %s\n", summary.subjects, rows.size(),
-                paths.report.c_str());
-    for (std::size_t s = 0; s < 2; ++s) {
-      const auto& t = summary.training[s];
-      if (t.trials > 0) {
-        std::printf("  %-9s training: %d/%d tasks passed, %.1f s (sd %.1f) to finish\n", study::kSets[s],
-                    t.successes, t.trials, t.mean, t.sd);
-      }
-    }
-    return paths.plotted ? cli::kExitOk : cli::kExitFailure;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog experiment: %s\n%s", error.what(), kUsage);
-  } catch (const core::ConfigError& error) {
-    std::fprintf(stderr, "klopfdog experiment: %s\n", error.what());
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "klopfdog experiment: a number was expected (%s)\n%s", error.what(), kUsage);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "klopfdog experiment: %s\n", error.what());
-    return cli::kExitFailure;
-  }
-  return cli::kExitBadInput;
+    return [=] { return run_experiment(config, subjects, jobs, out, shard_text); };
+  });
 }

@@ -18,14 +18,10 @@ const char* kUsage =
 
 }  // namespace
 
+// Reading and checking the shards is the input; writing the report is the job.
 int main(int argc, char** argv) {
   using namespace klopfdog;
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
+  return cli::run_command("klopfdog merge", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto out = args.option("out", "study");
     const auto inputs = args.positional();
     if (inputs.empty()) throw cli::UsageError("name at least one shard CSV");
@@ -44,14 +40,11 @@ int main(int argc, char** argv) {
       seen.insert(here.begin(), here.end());
     }
     study::sort_rows(rows);
-    const auto paths = tools::write_outputs(rows, out);
-    std::printf("klopfdog merge: %zu shards, %zu subjects, %zu trials; report %s\n", inputs.size(),
-                seen.size(), rows.size(), paths.report.c_str());
-    return paths.plotted ? cli::kExitOk : cli::kExitFailure;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog merge: %s\n%s", error.what(), kUsage);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "klopfdog merge: %s\n", error.what());
-  }
-  return cli::kExitBadInput;
+    return [rows, out, shards = inputs.size(), subjects = seen.size()] {
+      const auto paths = tools::write_outputs(rows, out);
+      std::printf("klopfdog merge: %zu shards, %zu subjects, %zu trials; report %s\n", shards, subjects,
+                  rows.size(), paths.report.c_str());
+      return paths.plotted ? cli::kExitOk : cli::kExitFailure;
+    };
+  });
 }

@@ -109,16 +109,35 @@ int trace_live(double seconds, const std::string& dog, const std::string& url,
   return trace.states();
 }
 
+// Draws the trace with matplotlib; removes a temporary trace afterwards.
+int plot(const std::string& trace, const std::string& out, const std::string& temporary) {
+  const std::string command = shell_quoted(KLOPFDOG_PLOT_PYTHON) + " " + shell_quoted(KLOPFDOG_PLOT_SCRIPT) +
+                              " brain " + shell_quoted(trace) + " " + shell_quoted(out);
+  const int status = std::string(KLOPFDOG_PLOT_PYTHON).empty() ? -1 : std::system(command.c_str());
+  if (!temporary.empty()) std::filesystem::remove(temporary);
+  if (status != 0) throw std::runtime_error("plotting failed (" + command + ")");
+  std::printf("klopfdog plot-brain: %s\n", out.c_str());
+  return cli::kExitOk;
+}
+
+std::string temporary_trace() {
+  return (std::filesystem::temp_directory_path() /
+          ("klopfdog-plot-brain-" + std::to_string(::getpid()) + ".csv"))
+      .string();
+}
+
+// The trace to plot from --log (read now: a bad log is bad input) or --live (heard by the job).
+void check_states(int states, const std::string& source, const std::string& temporary) {
+  if (states > 0) return;
+  std::filesystem::remove(temporary);
+  throw cli::UsageError(source + ": no BRAIN_STATE messages");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
-    auto trace = args.option("trace", "");
+  return cli::run_command("klopfdog plot-brain", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
+    const auto trace = args.option("trace", "");
     const auto log = args.option("log", "");
     const double live = std::stod(args.option("live", "0"));
     const auto dog = args.option("dog", "");
@@ -127,35 +146,15 @@ int main(int argc, char** argv) {
     args.positional();
     const int sources = (trace.empty() ? 0 : 1) + (log.empty() ? 0 : 1) + (live > 0 ? 1 : 0);
     if (out.empty() || sources != 1) throw cli::UsageError("give --out and one of --trace, --log, --live");
-    std::string temporary;
-    if (trace.empty()) {
-      temporary = (std::filesystem::temp_directory_path() /
-                   ("klopfdog-plot-brain-" + std::to_string(::getpid()) + ".csv"))
-                      .string();
-      const int states =
-          log.empty() ? trace_live(live, dog, url, temporary) : trace_from_log(log, dog, temporary);
-      if (states == 0) {
-        std::filesystem::remove(temporary);
-        throw cli::UsageError((log.empty() ? std::string("the live channels") : log) +
-                              ": no BRAIN_STATE messages");
-      }
-      trace = temporary;
+    if (!trace.empty()) return [trace, out] { return plot(trace, out, ""); };
+    const auto temporary = temporary_trace();
+    if (!log.empty()) {
+      check_states(trace_from_log(log, dog, temporary), log, temporary);
+      return [temporary, out] { return plot(temporary, out, temporary); };
     }
-    const std::string command = shell_quoted(KLOPFDOG_PLOT_PYTHON) + " " +
-                                shell_quoted(KLOPFDOG_PLOT_SCRIPT) + " brain " + shell_quoted(trace) + " " +
-                                shell_quoted(out);
-    const int status = std::string(KLOPFDOG_PLOT_PYTHON).empty() ? -1 : std::system(command.c_str());
-    if (!temporary.empty()) std::filesystem::remove(temporary);
-    if (status != 0) {
-      std::fprintf(stderr, "klopfdog plot-brain: plotting failed (%s)\n", command.c_str());
-      return cli::kExitFailure;
-    }
-    std::printf("klopfdog plot-brain: %s\n", out.c_str());
-    return cli::kExitOk;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog plot-brain: %s\n%s", error.what(), kUsage);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "klopfdog plot-brain: %s\n", error.what());
-  }
-  return cli::kExitBadInput;
+    return [=] {
+      check_states(trace_live(live, dog, url, temporary), "the live channels", temporary);
+      return plot(temporary, out, temporary);
+    };
+  });
 }

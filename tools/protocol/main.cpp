@@ -17,33 +17,20 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace klopfdog;
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
+  return cli::run_command("klopfdog protocol", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto config_path = args.option("config", "");
     const auto files = args.positional();
     if (config_path.empty() || files.size() != 1)
       throw cli::UsageError("give --config BRAIN.yaml and one PROTOCOL.csv");
     const auto config = core::load_brain_config(config_path);
     std::ifstream in(files[0]);
-    if (!in) {
-      std::fprintf(stderr, "klopfdog protocol: %s: cannot open the file\n", files[0].c_str());
-      return cli::kExitBadInput;
-    }
-    const auto protocol = core::read_protocol(in, config, files[0]);
-    core::Network network(config);
-    core::run_protocol(protocol, network, config, std::cout);
-    std::cout.flush();
-    return std::cout ? cli::kExitOk : cli::kExitFailure;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog protocol: %s\n%s", error.what(), kUsage);
-  } catch (const core::ConfigError& error) {
-    std::fprintf(stderr, "klopfdog protocol: %s\n", error.what());
-  } catch (const core::ProtocolError& error) {
-    std::fprintf(stderr, "klopfdog protocol: %s\n", error.what());
-  }
-  return cli::kExitBadInput;
+    if (!in) throw std::runtime_error(files[0] + ": cannot open the file");
+    auto protocol = core::read_protocol(in, config, files[0]);
+    return [config, protocol = std::move(protocol)] {
+      core::Network network(config);
+      core::run_protocol(protocol, network, config, std::cout);
+      std::cout.flush();
+      return std::cout ? cli::kExitOk : cli::kExitFailure;
+    };
+  });
 }

@@ -59,82 +59,85 @@ void save_pictures(const std::string& dir, double t, sim::SimBody& body, sim::Ca
   cv::imwrite(dir + "/view-" + name + ".png", outside.render(sim::third_person_scene(body)));
 }
 
+// What one run of the simulated dog is to do, read from the arguments.
+struct Run {
+  double seconds = 10.0;
+  std::vector<TimedAction> plan;
+  std::vector<double> ball;  // ahead, left, height in m; empty: no ball
+  sim::SimBodyConfig config;
+  std::string png_dir;
+  double png_every = 1.0;
+};
+
+Run read_run(cli::Arguments& args) {
+  Run run;
+  run.seconds = std::stod(args.option("seconds", "10"));
+  run.plan = parse_actions(args.option("actions", ""));
+  const auto ball = args.option("ball", "");
+  const bool lie = args.flag("lie");
+  run.config.world.seed = std::stoull(args.option("seed", "1"));
+  const auto calibration = args.option("calibration", "");
+  run.png_dir = args.option("png-dir", "");
+  run.png_every = std::stod(args.option("png-every", "1"));
+  args.positional();
+  if (!(run.seconds > 0 && run.seconds <= 86400)) throw cli::UsageError("--seconds must be from 0 to 86400");
+  if (lie) run.config.initial_motion = motion::kLie;
+  if (!calibration.empty()) run.config.calibration = hal::load_calibration(calibration);
+  if (!ball.empty()) {
+    std::stringstream parts(ball);
+    for (std::string part; std::getline(parts, part, ',');) run.ball.push_back(std::stod(part));
+    run.ball.resize(3, 0.0);
+    if (run.ball[2] <= 0.0) run.ball[2] = 0.2;  // held up in front of the dog's face, where its camera looks
+  }
+  return run;
+}
+
+// Carries out the plan, printing the trajectory and saving the pictures.
+int simulate(const Run& run) {
+  sim::SimBody body(run.config);
+  body.configure();
+  body.start();
+  if (!run.ball.empty()) body.trainer().show_ball_in_front(run.ball[0], run.ball[1], run.ball[2]);
+  std::unique_ptr<sim::CameraRenderer> outside;
+  if (!run.png_dir.empty()) {
+    std::filesystem::create_directories(run.png_dir);
+    outside = std::make_unique<sim::CameraRenderer>(cv::Size{416, 320});
+  }
+  hal::StimulusDeriver deriver(run.config.calibration);
+  hal::SensorFrame frame;
+  std::size_t next_action = 0;
+  actions::Action current = actions::kNone;
+  double next_print = 0.0, next_png = 0.0;
+  std::puts("t_s,x_m,y_m,z_m,posture,action,ball_seen");
+  const double start = body.ground_truth().time_s;
+  for (double t = 0.0; t < run.seconds; t = body.ground_truth().time_s - start) {
+    // Like a brain that keeps selecting it, each planned action is commanded at every
+    // update until the next one is due.
+    while (next_action < run.plan.size() && run.plan[next_action].at_s <= t)
+      current = run.plan[next_action++].action;
+    body.command(current);
+    body.read_frame(frame);
+    deriver.derive(frame);
+    if (t + 1e-9 >= next_print) {
+      const auto p = body.ground_truth().torso.position;
+      std::printf("%.3f,%.4f,%.4f,%.4f,%s,%s,%d\n", t, p.x, p.y, p.z, hal::posture_name(frame.posture),
+                  actions::action_name(frame.action), frame.ball.seen ? 1 : 0);
+      next_print += 0.5;
+    }
+    if (outside && t + 1e-9 >= next_png) {
+      save_pictures(run.png_dir, t, body, *outside);
+      next_png += run.png_every;
+    }
+  }
+  if (body.health() == hal::Health::kFault) throw std::runtime_error(body.fault());
+  return cli::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
-    const double seconds = std::stod(args.option("seconds", "10"));
-    const auto plan = parse_actions(args.option("actions", ""));
-    const auto ball = args.option("ball", "");
-    const bool lie = args.flag("lie");
-    const auto seed = std::stoull(args.option("seed", "1"));
-    const auto calibration = args.option("calibration", "");
-    const auto png_dir = args.option("png-dir", "");
-    const double png_every = std::stod(args.option("png-every", "1"));
-    args.positional();
-    if (!(seconds > 0 && seconds <= 86400)) throw cli::UsageError("--seconds must be from 0 to 86400");
-
-    sim::SimBodyConfig config;
-    config.world.seed = seed;
-    if (lie) config.initial_motion = motion::kLie;
-    if (!calibration.empty()) config.calibration = hal::load_calibration(calibration);
-    sim::SimBody body(config);
-    body.configure();
-    body.start();
-    if (!ball.empty()) {
-      std::vector<double> where;
-      std::stringstream parts(ball);
-      for (std::string part; std::getline(parts, part, ',');) where.push_back(std::stod(part));
-      where.resize(3, 0.0);
-      if (where[2] <= 0.0) where[2] = 0.2;  // held up in front of the dog's face, where its camera looks
-      body.trainer().show_ball_in_front(where[0], where[1], where[2]);
-    }
-    std::unique_ptr<sim::CameraRenderer> outside;
-    if (!png_dir.empty()) {
-      std::filesystem::create_directories(png_dir);
-      outside = std::make_unique<sim::CameraRenderer>(cv::Size{416, 320});
-    }
-    hal::StimulusDeriver deriver(config.calibration);
-    hal::SensorFrame frame;
-    std::size_t next_action = 0;
-    actions::Action current = actions::kNone;
-    double next_print = 0.0, next_png = 0.0;
-    std::puts("t_s,x_m,y_m,z_m,posture,action,ball_seen");
-    const double start = body.ground_truth().time_s;
-    for (double t = 0.0; t < seconds; t = body.ground_truth().time_s - start) {
-      // Like a brain that keeps selecting it, each planned action is commanded at every
-      // update until the next one is due.
-      while (next_action < plan.size() && plan[next_action].at_s <= t) current = plan[next_action++].action;
-      body.command(current);
-      body.read_frame(frame);
-      deriver.derive(frame);
-      if (t + 1e-9 >= next_print) {
-        const auto p = body.ground_truth().torso.position;
-        std::printf("%.3f,%.4f,%.4f,%.4f,%s,%s,%d\n", t, p.x, p.y, p.z, hal::posture_name(frame.posture),
-                    actions::action_name(frame.action), frame.ball.seen ? 1 : 0);
-        next_print += 0.5;
-      }
-      if (outside && t + 1e-9 >= next_png) {
-        save_pictures(png_dir, t, body, *outside);
-        next_png += png_every;
-      }
-    }
-    if (body.health() == hal::Health::kFault) {
-      std::fprintf(stderr, "klopfdog sim: %s\n", body.fault().c_str());
-      return cli::kExitFailure;
-    }
-    return cli::kExitOk;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog sim: %s\n%s", error.what(), kUsage);
-  } catch (const core::ConfigError& error) {
-    std::fprintf(stderr, "klopfdog sim: %s\n", error.what());
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "klopfdog sim: a number was expected (%s)\n%s", error.what(), kUsage);
-  }
-  return cli::kExitBadInput;
+  return cli::run_command("klopfdog sim", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
+    const auto run = read_run(args);
+    return [run] { return simulate(run); };
+  });
 }

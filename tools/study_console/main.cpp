@@ -179,27 +179,12 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  Options options;
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
-    options = parse(args);
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog study-console: %s\n%s", error.what(), kUsage);
-    return cli::kExitBadInput;
-  } catch (const std::exception& error) {  // a --subject that is not a number
-    std::fprintf(stderr, "klopfdog study-console: --subject: %s\n%s", error.what(), kUsage);
-    return cli::kExitBadInput;
-  }
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  try {
-    return run(options);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "klopfdog study-console: %s\n", error.what());
-    return cli::kExitFailure;
-  }
+  return cli::run_command("klopfdog study-console", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
+    const auto options = parse(args);
+    return [options] {
+      std::signal(SIGINT, request_stop);
+      std::signal(SIGTERM, request_stop);
+      return run(options);
+    };
+  });
 }

@@ -144,9 +144,8 @@ class InProcessStudy final : public tools::ExperimenterOutput {
     }
     experimenter_.on_installed(answer);
   }
-  void mark(std::int64_t, const std::string& note) override {
-    log_.mark(note);
-  }  // stamped with the same frame
+  // SessionLog stamps the mark with the frame the experimenter saw last.
+  void mark(std::int64_t, const std::string& note) override { log_.mark(note); }
   void say(const std::string& line) override { said_ = line; }
 
  private:
@@ -254,26 +253,15 @@ Options read_options(cli::Arguments& args) {
 
 }  // namespace
 
+// Reading the options, the configurations and opening the files is the input; the
+// session at the keyboard is the job.
 int main(int argc, char** argv) {
-  cli::Arguments args(argc, argv);
-  try {
-    if (args.flag("help")) {
-      std::fputs(kUsage, stdout);
-      return cli::kExitOk;
-    }
+  return cli::run_command("klopfdog teach", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto options = read_options(args);
-    Session session(options);
-    session.run(options);
-    return cli::kExitOk;
-  } catch (const cli::UsageError& error) {
-    std::fprintf(stderr, "klopfdog teach: %s\n%s", error.what(), kUsage);
-  } catch (const core::ConfigError& error) {
-    std::fprintf(stderr, "klopfdog teach: %s\n", error.what());
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "klopfdog teach: %s\n%s", error.what(), kUsage);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "klopfdog teach: %s\n", error.what());
-    return cli::kExitFailure;
-  }
-  return cli::kExitBadInput;
+    auto session = std::make_shared<Session>(options);
+    return [session, options] {
+      session->run(options);
+      return cli::kExitOk;
+    };
+  });
 }
