@@ -19,38 +19,27 @@ std::string body_binary() { return std::string(KLOPFDOG_BIN_DIR) + "/klopfdog-bo
 
 // The person at the dog: watches the body's frames and heartbeats, and acts
 // through trainer commands, timed by the body's own clock.
-class Trainer {
+class Trainer : public test::BodyWatcher {
  public:
   explicit Trainer(const std::string& url)
-      : transport_(url),
-        publisher_(transport_),
-        frames_(&transport_, channels_.sensor_frame, [this](const lcmt_sensor_frame& f) { frame_ = f; }),
-        body_heartbeats_(&transport_, channels_.body_heartbeat,
+      : BodyWatcher(url),
+        body_heartbeats_(&transport(), channels().body_heartbeat,
                          [this](const lcmt_heartbeat& h) { body_heartbeat_ = h; }) {}
 
-  bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout = 20s) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (!done()) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      transport_.handle(5);
-    }
-    return true;
-  }
-  double body_time_s() const { return frame_ ? static_cast<double>(frame_->utime) * 1e-6 : -1.0; }
   // Lets `seconds` of the body's time pass.
   bool wait_body_s(double seconds) {
-    if (!wait_for([this] { return frame_.has_value(); })) return false;
+    if (!wait_for([this] { return frame().has_value(); })) return false;
     const double until = body_time_s() + seconds;
     return wait_for([&] { return body_time_s() >= until; });
   }
   void send(std::int8_t kind, const char* sensor = "") {
     lcmt_trainer_command command;
-    command.utime = frame_ ? frame_->utime : 0;
+    command.utime = frame() ? frame()->utime : 0;
     command.schema_version = lcmt_trainer_command::SCHEMA_VERSION;
     command.kind = kind;
     command.sensor = sensor;
     command.ball_position[0] = command.ball_position[1] = command.ball_position[2] = 0.0;
-    publisher_.publish(channels_.trainer_command, command);
+    publisher().publish(channels().trainer_command, command);
   }
   void press(const char* sensor) { send(lcmt_trainer_command::KIND_PRESS, sensor); }
   void release(const char* sensor) { send(lcmt_trainer_command::KIND_RELEASE, sensor); }
@@ -69,18 +58,10 @@ class Trainer {
     wait_body_s(2.5);
   }
 
-  const std::optional<lcmt_sensor_frame>& frame() const { return frame_; }
   const std::optional<lcmt_heartbeat>& body_heartbeat() const { return body_heartbeat_; }
-  std::int8_t action() const { return frame_ ? frame_->action : -1; }
-  std::int8_t posture() const { return frame_ ? frame_->posture : -1; }
 
  private:
-  bridge::Channels channels_;
-  bridge::Transport transport_;
-  bridge::Publisher publisher_;
-  std::optional<lcmt_sensor_frame> frame_;
   std::optional<lcmt_heartbeat> body_heartbeat_;
-  bridge::Inbox<lcmt_sensor_frame> frames_;
   bridge::Inbox<lcmt_heartbeat> body_heartbeats_;
 };
 

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <thread>
@@ -113,6 +114,50 @@ inline int run_command(const std::string& command, std::string* output) {
 
 inline std::string brain_binary() { return std::string(KLOPFDOG_BIN_DIR) + "/klopfdog-brain"; }
 inline std::string config_path(const char* name) { return std::string(KLOPFDOG_CONFIG_DIR) + "/" + name; }
+
+// A test's eyes on a running body over LCM: its latest sensor frame, and waiting for
+// a condition while LCM is handled. Tests add inboxes of their own on transport().
+class BodyWatcher {
+ public:
+  explicit BodyWatcher(const std::string& url, const std::string& dog = "")
+      : channels_(dog),
+        transport_(url),
+        publisher_(transport_),
+        frames_(&transport_, channels_.sensor_frame, [this](const lcmt_sensor_frame& f) { frame_ = f; }) {}
+  virtual ~BodyWatcher() = default;
+  BodyWatcher(const BodyWatcher&) = delete;
+  BodyWatcher& operator=(const BodyWatcher&) = delete;
+
+  bool wait_for(const std::function<bool()>& done,
+                std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!done()) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+      transport_.handle(5);
+    }
+    return true;
+  }
+  void pass(std::chrono::milliseconds how_long) {
+    wait_for([] { return false; }, how_long);
+  }
+
+  const std::optional<lcmt_sensor_frame>& frame() const { return frame_; }
+  std::int8_t posture() const { return frame_ ? frame_->posture : -1; }
+  std::int8_t action() const { return frame_ ? frame_->action : -1; }
+  double body_time_s() const { return frame_ ? static_cast<double>(frame_->utime) * 1e-6 : -1.0; }
+  const bridge::Channels& channels() const { return channels_; }
+
+ protected:
+  bridge::Transport& transport() { return transport_; }
+  bridge::Publisher& publisher() { return publisher_; }
+
+ private:
+  bridge::Channels channels_;
+  bridge::Transport transport_;
+  bridge::Publisher publisher_;
+  std::optional<lcmt_sensor_frame> frame_;
+  bridge::Inbox<lcmt_sensor_frame> frames_;
+};
 
 // The body's side of the bridge, scripted: publishes frames and waits for each ack.
 class ScriptedBody {

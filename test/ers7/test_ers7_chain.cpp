@@ -23,36 +23,17 @@ namespace {
 constexpr std::int8_t kSitting = static_cast<std::int8_t>(hal::Posture::kSitting);
 
 // Watches the body's frames and link health on LCM.
-class Observer {
+class Observer : public test::BodyWatcher {
  public:
   explicit Observer(const std::string& url)
-      : transport_(url),
-        frames_(&transport_, channels_.sensor_frame, [this](const lcmt_sensor_frame& f) { frame_ = f; }),
-        health_(lcm_subscribe(transport_.lcm(), channels_.link_health.c_str(), &Observer::on_link_health,
+      : BodyWatcher(url),
+        health_(lcm_subscribe(transport().lcm(), channels().link_health.c_str(), &Observer::on_link_health,
                               this)) {}
-  ~Observer() { lcm_unsubscribe(transport_.lcm(), health_); }
-  bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
-    const auto deadline = Clock::now() + timeout;
-    while (!done()) {
-      if (Clock::now() > deadline) return false;
-      transport_.handle(5);
-    }
-    return true;
-  }
-  void pass(std::chrono::milliseconds how_long) {
-    wait_for([] { return false; }, how_long);
-  }
-  std::int8_t posture() const { return frame_ ? frame_->posture : -1; }
-  std::int8_t action() const { return frame_ ? frame_->action : -1; }
-  const std::optional<lcmt_sensor_frame>& frame() const { return frame_; }
+  ~Observer() override { lcm_unsubscribe(transport().lcm(), health_); }
   const std::optional<lcmt_link_health>& link() const { return link_; }
 
  private:
-  bridge::Channels channels_;
-  bridge::Transport transport_;
-  std::optional<lcmt_sensor_frame> frame_;
   std::optional<lcmt_link_health> link_;
-  bridge::Inbox<lcmt_sensor_frame> frames_;
   lcm_subscription_t* health_;
 
   // LINK_HEALTH is for people and tests, not the brain: decoded directly, no inbox.

@@ -22,51 +22,30 @@ constexpr std::int8_t kSitting = static_cast<std::int8_t>(hal::Posture::kSitting
 std::string bin(const char* name) { return std::string(KLOPFDOG_BIN_DIR) + "/" + name; }
 
 // The body's frames on LCM, and a way to talk to the study brain as a stranger would.
-class Watcher {
+class Watcher : public test::BodyWatcher {
  public:
   explicit Watcher(const std::string& url)
-      : transport_(url),
-        publisher_(transport_),
-        frames_(&transport_, channels_.sensor_frame, [this](const lcmt_sensor_frame& f) { frame_ = f; }),
-        answers_(&transport_, channels_.brain_installed,
+      : BodyWatcher(url),
+        answers_(&transport(), channels().brain_installed,
                  [this](const lcmt_brain_installed& a) { answer_ = a; }),
-        heartbeats_(&transport_, channels_.brain_heartbeat,
+        heartbeats_(&transport(), channels().brain_heartbeat,
                     [this](const lcmt_heartbeat& h) { heartbeat_ = h; }) {}
-  bool wait_for(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (!done()) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      transport_.handle(5);
-    }
-    return true;
-  }
-  void pass(std::chrono::milliseconds how_long) {
-    wait_for([] { return false; }, how_long);
-  }
-  std::int8_t posture() const { return frame_ ? frame_->posture : -1; }
-  std::int8_t action() const { return frame_ ? frame_->action : -1; }
   void send_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes) {
-    lcm_publish(transport_.lcm(), channel.c_str(), bytes.data(), static_cast<unsigned>(bytes.size()));
+    lcm_publish(transport().lcm(), channel.c_str(), bytes.data(), static_cast<unsigned>(bytes.size()));
   }
   void select(std::int64_t request, const std::string& set) {
     lcmt_brain_select m;
     bridge::prepare(m);
     m.request = request;
     m.set = set;
-    publisher_.publish(channels_.brain_select, m);
+    publisher().publish(channels().brain_select, m);
   }
-  const bridge::Channels& channels() const { return channels_; }
   const std::optional<lcmt_brain_installed>& answer() const { return answer_; }
   const std::optional<lcmt_heartbeat>& heartbeat() const { return heartbeat_; }
 
  private:
-  bridge::Channels channels_;
-  bridge::Transport transport_;
-  bridge::Publisher publisher_;
-  std::optional<lcmt_sensor_frame> frame_;
   std::optional<lcmt_brain_installed> answer_;
   std::optional<lcmt_heartbeat> heartbeat_;
-  bridge::Inbox<lcmt_sensor_frame> frames_;
   bridge::Inbox<lcmt_brain_installed> answers_;
   bridge::Inbox<lcmt_heartbeat> heartbeats_;
 };
