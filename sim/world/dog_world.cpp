@@ -8,6 +8,22 @@
 #include "dog_model.hpp"
 
 namespace klopfdog::sim {
+
+namespace {
+const char* const kTouchSensorNames[kTouchSensorCount] = {"head", "back_front", "back_middle", "back_rear",
+                                                          "chin"};
+}  // namespace
+
+const char* touch_sensor_name(TouchSensor sensor) { return kTouchSensorNames[static_cast<int>(sensor)]; }
+
+bool parse_touch_sensor(const std::string& name, TouchSensor* sensor) {
+  for (int t = 0; t < kTouchSensorCount; ++t) {
+    if (name != kTouchSensorNames[t]) continue;
+    *sensor = static_cast<TouchSensor>(t);
+    return true;
+  }
+  return false;
+}
 namespace {
 
 using detail::DogModel;

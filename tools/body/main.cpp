@@ -91,24 +91,15 @@ Options parse(cli::Arguments& args) {
 
 // The trainer's hands obey TRAINER_COMMAND.
 void obey_trainer(sim::Trainer& hands, const lcmt_trainer_command& command) {
-  static const std::pair<const char*, sim::TouchSensor> sensors[] = {
-      {"head", sim::TouchSensor::kHead},
-      {"back_front", sim::TouchSensor::kBackFront},
-      {"back_middle", sim::TouchSensor::kBackMiddle},
-      {"back_rear", sim::TouchSensor::kBackRear},
-      {"chin", sim::TouchSensor::kChin}};
   const sim::Vec3 at{command.ball_position[0], command.ball_position[1], command.ball_position[2]};
   switch (command.kind) {
     case lcmt_trainer_command::KIND_PRESS:
-    case lcmt_trainer_command::KIND_RELEASE:
-      for (const auto& [name, sensor] : sensors) {
-        if (command.sensor != name) continue;
-        if (command.kind == lcmt_trainer_command::KIND_PRESS)
-          hands.press(sensor);
-        else
-          hands.release(sensor);
-      }
+    case lcmt_trainer_command::KIND_RELEASE: {
+      sim::TouchSensor sensor;
+      if (!sim::parse_touch_sensor(command.sensor, &sensor)) break;  // validation lets only these through
+      command.kind == lcmt_trainer_command::KIND_PRESS ? hands.press(sensor) : hands.release(sensor);
       break;
+    }
     case lcmt_trainer_command::KIND_HAND_AT_CHEST:
       hands.hold_hand_at_chest();
       break;

@@ -120,17 +120,11 @@ class SteadyClock final : public openr::LinkClock {
 
 // One line of the trainer's hands; unknown lines are reported and skipped.
 void obey_trainer_line(sim::Trainer& hands, const std::string& line) {
-  static const std::pair<const char*, sim::TouchSensor> sensors[] = {
-      {"head", sim::TouchSensor::kHead},
-      {"back_front", sim::TouchSensor::kBackFront},
-      {"back_middle", sim::TouchSensor::kBackMiddle},
-      {"back_rear", sim::TouchSensor::kBackRear},
-      {"chin", sim::TouchSensor::kChin}};
   std::istringstream words(line);
   std::string verb, argument;
   words >> verb >> argument;
-  for (const auto& [name, sensor] : sensors) {
-    if (argument != name) continue;
+  sim::TouchSensor sensor;
+  if (sim::parse_touch_sensor(argument, &sensor)) {
     if (verb == "press") return hands.press(sensor);
     if (verb == "release") return hands.release(sensor);
   }

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "klopfdog/robot/ers7.hpp"
 
@@ -38,6 +39,9 @@ inline constexpr double kBallRadius = 0.04;
 
 enum class TouchSensor { kHead = 0, kBackFront, kBackMiddle, kBackRear, kChin, kCount };
 inline constexpr int kTouchSensorCount = static_cast<int>(TouchSensor::kCount);
+// The names trainer commands use: head, back_front, back_middle, back_rear, chin.
+const char* touch_sensor_name(TouchSensor sensor);
+bool parse_touch_sensor(const std::string& name, TouchSensor* sensor);  // false for any other name
 
 // What a distance ray hit. The dog's own body is invisible to its rays.
 enum class RayHit { kNothing = 0, kFloor, kWall, kHand, kBall };
