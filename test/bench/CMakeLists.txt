@@ -26,3 +26,8 @@ target_link_libraries(bench_bridge_roundtrip PRIVATE klopfdog_bridge)
 target_compile_definitions(bench_bridge_roundtrip PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 add_dependencies(bench_bridge_roundtrip klopfdog-brain)
 set_tests_properties(bench_bridge_roundtrip.smoke PROPERTIES FIXTURES_REQUIRED multicast_route)
+
+klopfdog_benchmark(bench_study_brain bench_study_brain.cpp)
+target_link_libraries(bench_study_brain PRIVATE klopfdog_brain_node klopfdog_brain_config)
+target_compile_definitions(bench_study_brain PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+set_tests_properties(bench_study_brain.smoke PROPERTIES FIXTURES_REQUIRED multicast_route)
