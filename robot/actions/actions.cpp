@@ -53,16 +53,11 @@ ActionExecutor::ActionExecutor(motion::MotionGenerator& motion, const ActionTimi
 
 motion::Motion ActionExecutor::motion_for(Action action, const motion::MotionGenerator& motion) {
   switch (action) {
-    case kForward:
-      return motion::kWalkForward;
-    case kBackward:
-      return motion::kWalkBackward;
-    case kSit:
-      return motion::kSit;
-    case kStand:
-      return motion::kStand;
-    default:
-      break;
+    case kForward: return motion::kWalkForward;
+    case kBackward: return motion::kWalkBackward;
+    case kSit: return motion::kSit;
+    case kStand: return motion::kStand;
+    default: break;
   }
   /* stop (and a block) holds a posture where it is; only a walk becomes a stand. */
   const motion::Motion now = motion.current();

@@ -64,14 +64,10 @@ hal::Posture posture_of(const openr::LinkSensorFrame& f) {
   if (f.walking) return hal::Posture::kWalking;
   if (!f.settled) return hal::Posture::kMoving;
   switch (f.key_pose) {
-    case motion::kPoseSit:
-      return hal::Posture::kSitting;
-    case motion::kPoseLie:
-      return hal::Posture::kLying;
-    case motion::kPoseStand:
-      return hal::Posture::kStanding;
-    default:
-      return hal::Posture::kMoving;
+    case motion::kPoseSit: return hal::Posture::kSitting;
+    case motion::kPoseLie: return hal::Posture::kLying;
+    case motion::kPoseStand: return hal::Posture::kStanding;
+    default: return hal::Posture::kMoving;
   }
 }
 
@@ -113,12 +109,9 @@ std::uint64_t now_us() {
 
 const char* link_state_name(LinkState state) {
   switch (state) {
-    case LinkState::kConnecting:
-      return "connecting";
-    case LinkState::kUp:
-      return "up";
-    case LinkState::kDown:
-      return "down";
+    case LinkState::kConnecting: return "connecting";
+    case LinkState::kUp: return "up";
+    case LinkState::kDown: return "down";
   }
   return "unknown";
 }

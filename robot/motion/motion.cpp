@@ -36,8 +36,7 @@ PostureSpec posture_spec(KeyPose pose) {
   PostureSpec stand = {0.0, 0.115, 0.005, 0.0, deg(6), deg(-10), 0.0, deg(5), deg(35), 0.0, deg(-5)};
   PostureSpec spec = stand;
   switch (pose) {
-    case kPoseStand:
-      break;
+    case kPoseStand: break;
     case kPoseSitHalf: /* rear half lowered, front legs unchanged: a safe way down */
       spec.pitch = deg(11);
       spec.front_drop = 0.12;
@@ -66,8 +65,7 @@ PostureSpec posture_spec(KeyPose pose) {
       spec.neck_tilt = deg(-20);
       spec.tail_tilt = deg(10);
       break;
-    default:
-      break;
+    default: break;
   }
   return spec;
 }
@@ -113,12 +111,9 @@ void gait_paw_offset(const GaitParameters& gait, double p, double* ahead, double
 /* The route graph is a tree rooted at stand. */
 KeyPose parent_of(KeyPose pose) {
   switch (pose) {
-    case kPoseSit:
-      return kPoseSitHalf;
-    case kPoseLie:
-      return kPoseCrouch;
-    default:
-      return kPoseStand;
+    case kPoseSit: return kPoseSitHalf;
+    case kPoseLie: return kPoseCrouch;
+    default: return kPoseStand;
   }
 }
 
@@ -209,12 +204,9 @@ Pose key_pose(KeyPose which) {
 
 KeyPose pose_of(Motion motion) {
   switch (motion) {
-    case kSit:
-      return kPoseSit;
-    case kLie:
-      return kPoseLie;
-    default:
-      return kPoseStand;
+    case kSit: return kPoseSit;
+    case kLie: return kPoseLie;
+    default: return kPoseStand;
   }
 }
 

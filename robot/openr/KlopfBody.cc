@@ -348,9 +348,7 @@ void KlopfBody::take_link_commands() {
 
 void KlopfBody::carry_out(const LinkCommand& command) {
   switch (command.kind) {
-    case kCommandAction:
-      executor_.command(command.action);
-      break;
+    case kCommandAction: executor_.command(command.action); break;
     case kCommandEmergencyStop:
       if (state_ == kEmergencyStopped || state_ == kPausedByButton || state_ == kFallen) break;
       /* Halt at once: held_ is the last target sent, so the next buffer holds it
@@ -372,8 +370,7 @@ void KlopfBody::carry_out(const LinkCommand& command) {
         begin_power_up(actions::kFallen);
       }
       break;
-    case kCommandHeartbeat:
-      break;
+    case kCommandHeartbeat: break;
   }
 }
 
@@ -406,9 +403,7 @@ void KlopfBody::watch_link_silence() {
 
 void KlopfBody::step_safety() {
   switch (state_) {
-    case kWaitingForPose:
-      begin_power_up(actions::kNotRunning);
-      break;
+    case kWaitingForPose: begin_power_up(actions::kNotRunning); break;
     case kPoweringUp:
       if (gain_group_ < kGainGroups) {
         enable_gain_group(gain_group_++);
@@ -440,8 +435,7 @@ void KlopfBody::step_safety() {
         executor_.set_block(actions::kNotRunning);
       }
       break;
-    default:
-      break;
+    default: break;
   }
 }
 

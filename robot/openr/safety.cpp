@@ -45,12 +45,9 @@ motion::KeyPose nearest_key_pose(const double joints[ers7::kJointCount]) {
 
 motion::Motion motion_holding(motion::KeyPose pose) {
   switch (pose) {
-    case motion::kPoseSit:
-      return motion::kSit;
-    case motion::kPoseLie:
-      return motion::kLie;
-    default:
-      return motion::kStand;
+    case motion::kPoseSit: return motion::kSit;
+    case motion::kPoseLie: return motion::kLie;
+    default: return motion::kStand;
   }
 }
 

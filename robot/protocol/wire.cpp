@@ -121,30 +121,18 @@ bool is_handshake(int type) { return type >= kHello && type <= kResponse; }
 
 int payload_bytes_of(int type) {
   switch (type) {
-    case kHello:
-      return 20;
-    case kChallenge:
-      return kNonceBytes + kProofBytes;
-    case kResponse:
-      return kProofBytes;
-    case kWelcome:
-      return 10;
-    case kCommand:
-      return 8;
-    case kHeartbeat:
-      return 8;
-    case kSensor:
-      return kSensorBytes;
-    case kHealth:
-      return 20;
-    case kEvent:
-      return 8;
-    case kPong:
-      return 16;
-    case kCameraChunk:
-      return kCameraChunkHeaderBytes + kCameraChunkDataBytes;
-    default:
-      return -1;
+    case kHello: return 20;
+    case kChallenge: return kNonceBytes + kProofBytes;
+    case kResponse: return kProofBytes;
+    case kWelcome: return 10;
+    case kCommand: return 8;
+    case kHeartbeat: return 8;
+    case kSensor: return kSensorBytes;
+    case kHealth: return 20;
+    case kEvent: return 8;
+    case kPong: return 16;
+    case kCameraChunk: return kCameraChunkHeaderBytes + kCameraChunkDataBytes;
+    default: return -1;
   }
 }
 

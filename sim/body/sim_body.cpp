@@ -114,14 +114,10 @@ hal::Posture SimBody::posture() const noexcept {
   if (m.walking()) return hal::Posture::kWalking;
   if (!m.settled()) return hal::Posture::kMoving;
   switch (m.last_key_pose()) {
-    case motion::kPoseSit:
-      return hal::Posture::kSitting;
-    case motion::kPoseLie:
-      return hal::Posture::kLying;
-    case motion::kPoseStand:
-      return hal::Posture::kStanding;
-    default:
-      return hal::Posture::kMoving;
+    case motion::kPoseSit: return hal::Posture::kSitting;
+    case motion::kPoseLie: return hal::Posture::kLying;
+    case motion::kPoseStand: return hal::Posture::kStanding;
+    default: return hal::Posture::kMoving;
   }
 }
 

@@ -63,8 +63,7 @@ void TaskJudge::observe(const Observation& now) {
         finished_s_ = now.time_s;
       }
       break;
-    case Stage::kDone:
-      break;
+    case Stage::kDone: break;
   }
 }
 

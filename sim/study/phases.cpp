@@ -10,61 +10,35 @@ namespace {
 
 double gesture_duration_s(Gesture gesture) {
   switch (gesture) {
-    case Gesture::kShowBall:
-      return 2.0;  // fetch the ball and hold it before the face
-    case Gesture::kHandAtChest:
-      return 1.5;
+    case Gesture::kShowBall: return 2.0;  // fetch the ball and hold it before the face
+    case Gesture::kHandAtChest: return 1.5;
     case Gesture::kPatHead:
     case Gesture::kPressBack:
-    case Gesture::kPressChin:
-      return 1.2;
-    default:
-      return 1.5;
+    case Gesture::kPressChin: return 1.2;
+    default: return 1.5;
   }
 }
 
 // Starts a gesture on the arena; the unsensed ones only cost time.
 void begin_gesture(Arena& arena, Gesture gesture, const BallPlacement& ball, Touch back_button) {
   switch (gesture) {
-    case Gesture::kShowBall:
-      arena.show_ball(ball);
-      break;
-    case Gesture::kPatHead:
-      arena.press(Touch::kHead);
-      break;
-    case Gesture::kPressBack:
-      arena.press(back_button);
-      break;
-    case Gesture::kHandAtChest:
-      arena.hold_hand_at_chest();
-      break;
-    case Gesture::kPressChin:
-      arena.press(Touch::kChin);
-      break;
-    default:
-      break;
+    case Gesture::kShowBall: arena.show_ball(ball); break;
+    case Gesture::kPatHead: arena.press(Touch::kHead); break;
+    case Gesture::kPressBack: arena.press(back_button); break;
+    case Gesture::kHandAtChest: arena.hold_hand_at_chest(); break;
+    case Gesture::kPressChin: arena.press(Touch::kChin); break;
+    default: break;
   }
 }
 
 void end_gesture(Arena& arena, Gesture gesture, Touch back_button) {
   switch (gesture) {
-    case Gesture::kShowBall:
-      arena.hide_ball();
-      break;
-    case Gesture::kPatHead:
-      arena.release(Touch::kHead);
-      break;
-    case Gesture::kPressBack:
-      arena.release(back_button);
-      break;
-    case Gesture::kHandAtChest:
-      arena.remove_hand();
-      break;
-    case Gesture::kPressChin:
-      arena.release(Touch::kChin);
-      break;
-    default:
-      break;
+    case Gesture::kShowBall: arena.hide_ball(); break;
+    case Gesture::kPatHead: arena.release(Touch::kHead); break;
+    case Gesture::kPressBack: arena.release(back_button); break;
+    case Gesture::kHandAtChest: arena.remove_hand(); break;
+    case Gesture::kPressChin: arena.release(Touch::kChin); break;
+    default: break;
   }
 }
 

@@ -17,16 +17,11 @@ int stimulus_index(const std::string& name) {
 
 sim::TouchSensor sensor_of(Touch touch) {
   switch (touch) {
-    case Touch::kHead:
-      return sim::TouchSensor::kHead;
-    case Touch::kBackFront:
-      return sim::TouchSensor::kBackFront;
-    case Touch::kBackMiddle:
-      return sim::TouchSensor::kBackMiddle;
-    case Touch::kBackRear:
-      return sim::TouchSensor::kBackRear;
-    default:
-      return sim::TouchSensor::kChin;
+    case Touch::kHead: return sim::TouchSensor::kHead;
+    case Touch::kBackFront: return sim::TouchSensor::kBackFront;
+    case Touch::kBackMiddle: return sim::TouchSensor::kBackMiddle;
+    case Touch::kBackRear: return sim::TouchSensor::kBackRear;
+    default: return sim::TouchSensor::kChin;
   }
 }
 

@@ -11,6 +11,12 @@ klopfdog_gtest(test_study_long
   LIBS klopfdog_study klopfdog_brain_config
   LABELS study)
 
+# The experimenter's logic (study-console, teach --study) with a recording stand-in.
+klopfdog_gtest(test_experimenter
+  SOURCES test_experimenter.cpp
+  LIBS klopfdog_experimenter
+  LABELS study)
+
 # The commands end to end: CSV, plots and report agree with the trials; the same seed
 # gives the same files whatever the number of workers; shards merged equal a single run.
 add_test(NAME study.experiment

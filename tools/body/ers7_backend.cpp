@@ -17,12 +17,9 @@ std::string default_key_file() {
 
 std::int8_t lcm_state(ers7_link::LinkState state) {
   switch (state) {
-    case ers7_link::LinkState::kUp:
-      return lcmt_link_health::STATE_UP;
-    case ers7_link::LinkState::kDown:
-      return lcmt_link_health::STATE_DOWN;
-    default:
-      return lcmt_link_health::STATE_CONNECTING;
+    case ers7_link::LinkState::kUp: return lcmt_link_health::STATE_UP;
+    case ers7_link::LinkState::kDown: return lcmt_link_health::STATE_DOWN;
+    default: return lcmt_link_health::STATE_CONNECTING;
   }
 }
 

@@ -100,38 +100,22 @@ void obey_trainer(sim::Trainer& hands, const lcmt_trainer_command& command) {
       command.kind == lcmt_trainer_command::KIND_PRESS ? hands.press(sensor) : hands.release(sensor);
       break;
     }
-    case lcmt_trainer_command::KIND_HAND_AT_CHEST:
-      hands.hold_hand_at_chest();
-      break;
-    case lcmt_trainer_command::KIND_HAND_AWAY:
-      hands.remove_hand();
-      break;
-    case lcmt_trainer_command::KIND_SHOW_BALL:
-      hands.show_ball_at(at);
-      break;
-    case lcmt_trainer_command::KIND_MOVE_BALL:
-      hands.move_ball(at);
-      break;
-    case lcmt_trainer_command::KIND_HIDE_BALL:
-      hands.hide_ball();
-      break;
-    default:
-      break;  // validation refuses unknown kinds before they get here
+    case lcmt_trainer_command::KIND_HAND_AT_CHEST: hands.hold_hand_at_chest(); break;
+    case lcmt_trainer_command::KIND_HAND_AWAY: hands.remove_hand(); break;
+    case lcmt_trainer_command::KIND_SHOW_BALL: hands.show_ball_at(at); break;
+    case lcmt_trainer_command::KIND_MOVE_BALL: hands.move_ball(at); break;
+    case lcmt_trainer_command::KIND_HIDE_BALL: hands.hide_ball(); break;
+    default: break;  // validation refuses unknown kinds before they get here
   }
 }
 
 std::int8_t heartbeat_state(hal::Health health) {
   switch (health) {
-    case hal::Health::kRunning:
-      return lcmt_heartbeat::STATE_RUNNING;
-    case hal::Health::kStopped:
-      return lcmt_heartbeat::STATE_STOPPED;
-    case hal::Health::kFault:
-      return lcmt_heartbeat::STATE_FAULT;
-    case hal::Health::kShutDown:
-      return lcmt_heartbeat::STATE_SHUTTING_DOWN;
-    default:
-      return lcmt_heartbeat::STATE_STARTING;
+    case hal::Health::kRunning: return lcmt_heartbeat::STATE_RUNNING;
+    case hal::Health::kStopped: return lcmt_heartbeat::STATE_STOPPED;
+    case hal::Health::kFault: return lcmt_heartbeat::STATE_FAULT;
+    case hal::Health::kShutDown: return lcmt_heartbeat::STATE_SHUTTING_DOWN;
+    default: return lcmt_heartbeat::STATE_STARTING;
   }
 }
 
@@ -210,17 +194,13 @@ class BodyProcess {
       return;
     }
     switch (options_.pace) {
-      case Pace::kFast:
-        link_.handle(0);
-        break;
+      case Pace::kFast: link_.handle(0); break;
       case Pace::kLockstep:
         // A silent brain must not freeze the body: keep simulating (at about the
         // wall clock) so that the watchdog can act and a restarted brain can join.
         if (!link_.wait_for_ack(kLockstepWait)) wait_until(start + frames * std::chrono::milliseconds(32));
         break;
-      case Pace::kWall:
-        wait_until(start + frames * std::chrono::milliseconds(ers7::kSensorUpdateMs));
-        break;
+      case Pace::kWall: wait_until(start + frames * std::chrono::milliseconds(ers7::kSensorUpdateMs)); break;
     }
   }
 

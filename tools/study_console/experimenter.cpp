@@ -1,5 +1,6 @@
 #include "experimenter.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 #include "klopfdog/robot/actions.hpp"
@@ -23,41 +24,16 @@ Experimenter::Experimenter(int subject, std::string version, ExperimenterOutput&
 void Experimenter::begin(Clock::time_point now) { ask(set_, "", "", now); }
 
 bool Experimenter::key(int key, Clock::time_point now) {
-  switch (key) {
-    case 'N':
-    case 'n':
-      ask("natural", "", "", now);
-      return true;
-    case 'U':
-    case 'u':
-      ask("unnatural", "", "", now);
-      return true;
-    case 'F':
-    case 'f':
-      ask(set_, "finding_us", "forward", now);
-      return true;
-    case 'S':
-    case 's':
-      ask(set_, "finding_us", "sit", now);
-      return true;
-    case 'B':
-    case 'b':
-      ask(set_, "finding_us", "backward", now);
-      return true;
-    case 'T':
-    case 't':
-      ask(set_, "training", "task", now);
-      return true;
-    case 'E':
-    case 'e':
-      end(true, "the experimenter ended it");
-      return true;
-    case 'X':
-    case 'x':
-      end(false, "the experimenter marked a failure");
-      return true;
-    default:
-      return false;
+  switch (std::toupper(key)) {
+    case 'N': ask("natural", "", "", now); return true;
+    case 'U': ask("unnatural", "", "", now); return true;
+    case 'F': ask(set_, "finding_us", "forward", now); return true;
+    case 'S': ask(set_, "finding_us", "sit", now); return true;
+    case 'B': ask(set_, "finding_us", "backward", now); return true;
+    case 'T': ask(set_, "training", "task", now); return true;
+    case 'E': end(true, "the experimenter ended it"); return true;
+    case 'X': end(false, "the experimenter marked a failure"); return true;
+    default: return false;
   }
 }
 
@@ -105,7 +81,6 @@ void Experimenter::on_installed(const lcmt_brain_installed& answer) {
 
 void Experimenter::on_frame(const lcmt_sensor_frame& frame) {
   body_utime_ = frame.utime;
-  body_action_ = frame.action;
   if (!trial_ || trial_->phase != "finding_us" || frame.utime < trial_->started_utime) return;
   actions::Action wanted = actions::kNone;
   actions::parse_action(trial_->action.c_str(), &wanted);

@@ -44,7 +44,7 @@ class Experimenter {
 
   bool trial_running() const { return trial_.has_value(); }
   int trials_done() const { return trials_done_; }
-  const std::string& set() const { return set_; }
+  const std::string& set() const { return set_; }  // the set the brain last confirmed
   std::string status() const;
 
  private:
@@ -60,7 +60,6 @@ class Experimenter {
   };
   void ask(const std::string& set, const std::string& phase, const std::string& action,
            Clock::time_point now);
-  void start(const lcmt_brain_installed& answer);
   void end(bool success, const std::string& why);
 
   int subject_;
@@ -71,7 +70,6 @@ class Experimenter {
   std::optional<Request> pending_;
   std::optional<Trial> trial_;
   std::int64_t body_utime_ = 0;
-  std::int8_t body_action_ = -1;
   int trials_done_ = 0;
 };
 

@@ -57,21 +57,11 @@ bool apply_key(int key, Hands& hands, study::Arena& arena) {
     on ? arena.press(t) : arena.release(t);
   };
   switch (key) {
-    case 'h':
-      flip_touch(study::Touch::kHead);
-      break;
-    case '1':
-      flip_touch(study::Touch::kBackFront);
-      break;
-    case '2':
-      flip_touch(study::Touch::kBackMiddle);
-      break;
-    case '3':
-      flip_touch(study::Touch::kBackRear);
-      break;
-    case 'c':
-      flip_touch(study::Touch::kChin);
-      break;
+    case 'h': flip_touch(study::Touch::kHead); break;
+    case '1': flip_touch(study::Touch::kBackFront); break;
+    case '2': flip_touch(study::Touch::kBackMiddle); break;
+    case '3': flip_touch(study::Touch::kBackRear); break;
+    case 'c': flip_touch(study::Touch::kChin); break;
     case 'x':
       hands.chest = !hands.chest;
       hands.chest ? arena.hold_hand_at_chest() : arena.remove_hand();
@@ -84,8 +74,7 @@ bool apply_key(int key, Hands& hands, study::Arena& arena) {
       hands = Hands{};
       arena.release_hands();
       break;
-    default:
-      return false;
+    default: return false;
   }
   return true;
 }

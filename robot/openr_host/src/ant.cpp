@@ -112,9 +112,7 @@ Progress advance(PendingOp& op, int override_port) {
       base->error = TCP_SUCCESS;
       return Progress::kDone;
     }
-    default:
-      base->error = TCP_OPERATION_UNKNOWN;
-      return Progress::kDone;
+    default: base->error = TCP_OPERATION_UNKNOWN; return Progress::kDone;
   }
 }
 

@@ -107,18 +107,10 @@ class Inbox {
         ++counters_.accepted;
         handler_(message_);
         return true;
-      case Verdict::kOversized:
-        ++counters_.oversized;
-        break;
-      case Verdict::kTruncated:
-        ++counters_.truncated;
-        break;
-      case Verdict::kWrongType:
-        ++counters_.wrong_type;
-        break;
-      case Verdict::kInvalid:
-        ++counters_.invalid;
-        break;
+      case Verdict::kOversized: ++counters_.oversized; break;
+      case Verdict::kTruncated: ++counters_.truncated; break;
+      case Verdict::kWrongType: ++counters_.wrong_type; break;
+      case Verdict::kInvalid: ++counters_.invalid; break;
     }
     last_problem_ = problem;
     log_.report(channel_.c_str(), problem);
