@@ -1,5 +1,5 @@
 // The PC's HMAC-SHA-256 for the wire protocol, from OpenSSL (EVP_MAC), and its random
-// nonces. The robot computes the same with its own C++98 code (robot/protocol/sha256.hpp);
+// nonces. One OpenSslMac serves one thread (the link's), since it reuses one context. The robot computes the same with its own C++98 code (robot/protocol/sha256.hpp);
 // test/ers7/test_crypto.cpp checks that both agree.
 #pragma once
 
@@ -9,6 +9,7 @@
 #include "wire.hpp"
 
 struct evp_mac_st;
+struct evp_mac_ctx_st;
 
 namespace klopfdog::ers7_link {
 
@@ -24,6 +25,7 @@ class OpenSslMac final : public protocol::MacFunction {
 
  private:
   evp_mac_st* mac_;
+  evp_mac_ctx_st* context_ = nullptr;  // re-initialised by every hmac() call
 };
 
 // Cryptographically random bytes (OpenSSL's RAND_bytes); throws std::runtime_error when it has none.

@@ -12,6 +12,7 @@
 #include "../openr/emulated_dog.hpp"
 #include "../support/allocation_counter.hpp"
 #include "robot_client.hpp"
+#include "wall_dog.hpp"
 
 using namespace klopfdog;
 
@@ -56,4 +57,50 @@ TEST(Ers7LinkNoAllocation, ALiveSessionWithTheCameraAllocatesNothingOnTheRobot) 
   EXPECT_EQ(dog.body->transport().rejected_total(), 0);
   std::printf("20 s of a live session: %ld bytes to the PC, %ld allocations on the robot\n", received,
               allocations);
+}
+
+// The PC's side: the body process's frame path through the ers7 backend (read_frame,
+// command, wait_for_frame, link_health) allocates nothing on its thread, against the
+// emulated dog in wall-clock time. The backend's network thread seals and checks
+// every frame with OpenSSL, whose HMAC contexts come from the heap; it is counted and
+// reported, not asserted.
+TEST(Ers7LinkNoAllocation, TheBackendsFramePathAllocatesNothingOnTheBodysThread) {
+  const auto key = test::test_key();
+  test::WallDog dog(key);
+  ASSERT_TRUE(dog.wait_until([](test::EmulatedDog& d) { return d.body->state() == openr::kRunning; },
+                             std::chrono::seconds(8)));
+  ers7_link::Ers7BodyConfig config;
+  config.port = dog.port();
+  config.key = key;
+  config.camera_fps = 0;
+  ers7_link::Ers7Body body(config);
+  body.configure();
+  body.start();
+  hal::SensorFrame frame;
+  long frames = 0;
+  const actions::Action plan[] = {actions::kForward, actions::kStop, actions::kBackward, actions::kStand};
+  const auto run = [&](std::chrono::milliseconds how_long) {
+    const auto until = std::chrono::steady_clock::now() + how_long;
+    for (int i = 0; std::chrono::steady_clock::now() < until; ++i) {
+      body.wait_for_frame(std::chrono::milliseconds(10));
+      while (body.read_frame(frame)) ++frames;
+      if (i % 10 == 0) body.command(plan[i / 300 % 4]);
+      (void)body.link_health();
+    }
+  };
+  run(std::chrono::milliseconds(1500));  // the link up, every buffer used once
+  ASSERT_EQ(body.link_health().state, ers7_link::LinkState::kUp);
+  const long frames_before = frames;
+  test::ThreadAllocationScope on_this_thread;
+  test::AllocationScope everywhere;
+  run(std::chrono::seconds(5));
+  const long mine = on_this_thread.count(), all = everywhere.count();
+  EXPECT_EQ(mine, 0) << (test::counts_malloc() ? "malloc and new" : "operator new")
+                     << " counted on the body's thread";
+  EXPECT_GE(frames - frames_before, 140) << "a frame every 32 ms";
+  std::printf(
+      "5 s of the ers7 backend: %ld frames, %ld allocations on the body's thread, %ld on the others "
+      "(the link's OpenSSL MACs and the emulated dog), %.1f per frame\n",
+      frames - frames_before, mine, all - mine,
+      static_cast<double>(all - mine) / static_cast<double>(frames - frames_before));
 }

@@ -6,13 +6,18 @@
 
 namespace {
 std::atomic<long> g_allocations{0};
+thread_local long t_allocations = 0;  // a plain zero-initialised TLS word: reading it never allocates
 #if !defined(__SANITIZE_ADDRESS__)
-void note() { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+void note() {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
+}
 #endif
 }  // namespace
 
 namespace klopfdog::test {
 long allocations_so_far() { return g_allocations.load(std::memory_order_relaxed); }
+long allocations_on_this_thread() { return t_allocations; }
 #if defined(__SANITIZE_ADDRESS__)
 bool counts_malloc() { return false; }
 #else
@@ -63,6 +68,7 @@ void free(void* pointer) { __libc_free(pointer); }
 namespace {
 void* allocate(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
 #if defined(__SANITIZE_ADDRESS__)
   void* pointer = std::malloc(size ? size : 1);
 #else

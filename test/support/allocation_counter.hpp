@@ -5,13 +5,25 @@
 
 namespace klopfdog::test {
 
-long allocations_so_far();  // since the process started
-bool counts_malloc();       // false in sanitizer builds: only operator new is counted there
+long allocations_so_far();          // since the process started, every thread
+long allocations_on_this_thread();  // since this thread started
+bool counts_malloc();               // false in sanitizer builds: only operator new is counted there
 
 class AllocationScope {
  public:
   AllocationScope() : start_(allocations_so_far()) {}
   long count() const { return allocations_so_far() - start_; }
+
+ private:
+  long start_;
+};
+
+// The calling thread's allocations only, while other threads (a network thread,
+// a simulator) go on as they please.
+class ThreadAllocationScope {
+ public:
+  ThreadAllocationScope() : start_(allocations_on_this_thread()) {}
+  long count() const { return allocations_on_this_thread() - start_; }
 
  private:
   long start_;
