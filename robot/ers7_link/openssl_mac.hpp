@@ -1,6 +1,6 @@
 // The PC's HMAC-SHA-256 for the wire protocol, from OpenSSL (EVP_MAC), and its random
-// nonces. One OpenSslMac serves one thread (the link's), since it reuses one context. The robot computes the same with its own C++98 code (robot/protocol/sha256.hpp);
-// test/ers7/test_crypto.cpp checks that both agree.
+// nonces. One OpenSslMac serves one thread (the link's), since it reuses one context. The robot computes the
+// same with its own C++98 code (robot/protocol/sha256.hpp); test/ers7/test_crypto.cpp checks that both agree.
 #pragma once
 
 #include <cstdint>
