@@ -36,7 +36,7 @@ klopfdog_gtest(test_ers7_study
   LIBS klopfdog_bridge
   LABELS ers7 study bridge)
 add_dependencies(test_ers7_study klopfdog-body klopfdog-brain klopfdog-ers7-emulator klopfdog-study-console
-                 klopfdog-study-report)
+                 klopfdog-study-report klopfdog-plot-brain)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/study_fixture.cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/study_fixture.cmake
      "foreach(t IN LISTS test_ers7_study_TESTS)\n  set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED multicast_route)\nendforeach()\n")

@@ -167,6 +167,14 @@ TEST(Ers7Study, TheExperimenterSwapsSetsAndMarksTrialsAndTheLogGivesTheReport) {
   EXPECT_NE(read_file(report / "report.md").find("People"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(report / "fig8.png"));
 
+  // Its brain states, of three shapes as the sets were swapped, plot by name.
+  ASSERT_EQ(
+      test::run_command(
+          bin("klopfdog-plot-brain") + " --log " + log + " --out " + (dir / "brain.png").string(), &output),
+      0)
+      << output;
+  EXPECT_GT(std::filesystem::file_size(dir / "brain.png"), 10000u);
+
   // The session replays bit for bit, set swaps included.
   ASSERT_EQ(test::run_command(
                 test::brain_binary() + " --study-sets " + sets + " --replay " + log + " --check", &output),

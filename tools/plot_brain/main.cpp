@@ -5,12 +5,15 @@
 #include <lcm/eventlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "cli.hpp"
 #include "klopfdog/bridge/channels.hpp"
@@ -37,29 +40,43 @@ std::string shell_quoted(const std::string& text) {
   return out + "'";
 }
 
-void write_header(std::ofstream& out, const lcmt_brain_state& s) {
-  out << "t_s";
-  for (const auto& input : s.input_names) out << ",in:" << input;
-  for (const auto& action : s.action_names) out << ",m:" << action;
-  for (const auto& action : s.action_names) {
-    for (const auto& input : s.input_names) out << ",w:" << action << ':' << input;
+// The trace's columns: every input and action name seen, in the order first seen. A
+// study session swaps behaviour sets, so its brain states differ in shape; each
+// row is written by name, 0 where that state's brain had no such input or action.
+struct Columns {
+  std::vector<std::string> inputs, actions;
+  void add(const lcmt_brain_state& s) {
+    for (const auto& name : s.input_names) add_name(inputs, name);
+    for (const auto& name : s.action_names) add_name(actions, name);
   }
-  out << ",selected,body_action,posture,x_m,y_m\n";
+  static void add_name(std::vector<std::string>& names, const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+};
+
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  const auto found = std::find(names.begin(), names.end(), name);
+  return found == names.end() ? -1 : static_cast<int>(found - names.begin());
 }
 
 // Writes brain states as trace rows; the body's action and posture come from the
 // latest sensor frame before each state.
 class TraceWriter {
  public:
-  explicit TraceWriter(const std::string& path) : out_(path) {}
+  // Without `columns` (live), the first state's names are the columns.
+  TraceWriter(const std::string& path, std::optional<Columns> columns)
+      : out_(path), columns_(std::move(columns)) {}
   void frame(const lcmt_sensor_frame& frame) { frame_ = frame; }
   void state(const lcmt_brain_state& s) {
-    if (states_++ == 0) write_header(out_, s);
+    if (states_++ == 0) write_header(s);
     out_ << static_cast<double>(s.utime) * 1e-6;
-    for (double v : s.inputs) out_ << ',' << v;
-    for (double v : s.activity) out_ << ',' << v;
-    for (const auto& row : s.net_weight) {
-      for (double v : row) out_ << ',' << v;
+    for (const auto& input : columns_->inputs) out_ << ',' << input_value(s, input);
+    for (const auto& action : columns_->actions) {
+      const int n = index_of(s.action_names, action);
+      out_ << ',' << (n < 0 ? 0.0 : s.activity[static_cast<std::size_t>(n)]);
+    }
+    for (const auto& action : columns_->actions) {
+      for (const auto& input : columns_->inputs) out_ << ',' << weight(s, action, input);
     }
     out_ << ',' << s.selected_action << ','
          << actions::action_name(static_cast<actions::Action>(frame_.action)) << ','
@@ -68,29 +85,65 @@ class TraceWriter {
   int states() const { return states_; }
 
  private:
+  void write_header(const lcmt_brain_state& first) {
+    if (!columns_) {
+      columns_.emplace();
+      columns_->add(first);
+    }
+    out_ << "t_s";
+    for (const auto& input : columns_->inputs) out_ << ",in:" << input;
+    for (const auto& action : columns_->actions) out_ << ",m:" << action;
+    for (const auto& action : columns_->actions) {
+      for (const auto& input : columns_->inputs) out_ << ",w:" << action << ':' << input;
+    }
+    out_ << ",selected,body_action,posture,x_m,y_m\n";
+  }
+  static double input_value(const lcmt_brain_state& s, const std::string& input) {
+    const int i = index_of(s.input_names, input);
+    return i < 0 ? 0.0 : s.inputs[static_cast<std::size_t>(i)];
+  }
+  static double weight(const lcmt_brain_state& s, const std::string& action, const std::string& input) {
+    const int n = index_of(s.action_names, action), i = index_of(s.input_names, input);
+    return n < 0 || i < 0 ? 0.0 : s.net_weight[static_cast<std::size_t>(n)][static_cast<std::size_t>(i)];
+  }
+
   std::ofstream out_;
+  std::optional<Columns> columns_;
   lcmt_sensor_frame frame_{};
   int states_ = 0;
 };
 
-int trace_from_log(const std::string& log_path, const std::string& dog, const std::string& trace_path) {
+// Every brain state in a log, in order, with the frame before it.
+template <class OnFrame, class OnState>
+void read_log(const std::string& log_path, const bridge::Channels& channels, OnFrame on_frame,
+              OnState on_state) {
   lcm_eventlog_t* log = lcm_eventlog_create(log_path.c_str(), "r");
   if (!log) throw cli::UsageError("cannot read the LCM log " + log_path);
-  const bridge::Channels channels(dog);
-  TraceWriter trace(trace_path);
   for (lcm_eventlog_event_t* event = lcm_eventlog_read_next_event(log); event;
        event = lcm_eventlog_read_next_event(log)) {
     const std::string channel(event->channel, static_cast<std::size_t>(event->channellen));
     if (channel == channels.sensor_frame) {
       lcmt_sensor_frame frame;
-      if (frame.decode(event->data, 0, event->datalen) >= 0) trace.frame(frame);
+      if (frame.decode(event->data, 0, event->datalen) >= 0) on_frame(frame);
     } else if (channel == channels.brain_state) {
       lcmt_brain_state s;
-      if (s.decode(event->data, 0, event->datalen) >= 0) trace.state(s);
+      if (s.decode(event->data, 0, event->datalen) >= 0) on_state(s);
     }
     lcm_eventlog_free_event(event);
   }
   lcm_eventlog_destroy(log);
+}
+
+int trace_from_log(const std::string& log_path, const std::string& dog, const std::string& trace_path) {
+  const bridge::Channels channels(dog);
+  Columns columns;  // a first pass finds every name, for a log of a session whose set was swapped
+  read_log(
+      log_path, channels, [](const lcmt_sensor_frame&) {},
+      [&](const lcmt_brain_state& s) { columns.add(s); });
+  TraceWriter trace(trace_path, columns);
+  read_log(
+      log_path, channels, [&](const lcmt_sensor_frame& f) { trace.frame(f); },
+      [&](const lcmt_brain_state& s) { trace.state(s); });
   return trace.states();
 }
 
@@ -99,7 +152,7 @@ int trace_live(double seconds, const std::string& dog, const std::string& url,
                const std::string& trace_path) {
   bridge::Transport transport(bridge::resolve_lcm_url(url));
   const bridge::Channels channels(dog);
-  TraceWriter trace(trace_path);
+  TraceWriter trace(trace_path, std::nullopt);
   bridge::Inbox<lcmt_sensor_frame> frames(&transport, channels.sensor_frame,
                                           [&](const lcmt_sensor_frame& f) { trace.frame(f); });
   bridge::Inbox<lcmt_brain_state> states(&transport, channels.brain_state,
