@@ -123,10 +123,16 @@ class LcmOutput final : public tools::ExperimenterOutput {
     m.note = note;
     publisher_.publish(channels_.study_trial, m);
   }
+  // On a terminal the last line is the live status line: what is said goes above it.
   void say(const std::string& line) override {
-    std::printf("%s\n", line.c_str());
+    std::printf("%s%s\n", on_terminal ? "\r\x1b[K" : "", line.c_str());
     std::fflush(stdout);
   }
+  void show_status(const std::string& status) {
+    std::printf("\r\x1b[K%s", status.c_str());
+    std::fflush(stdout);
+  }
+  bool on_terminal = false;
 
  private:
   bridge::Publisher& publisher_;
@@ -149,6 +155,8 @@ int run(const Options& o) {
       &transport, channels.brain_installed,
       [&](const lcmt_brain_installed& a) { experimenter.on_installed(a); }, {}, "klopfdog study-console");
   cli::RawTerminal terminal(false);
+  output.on_terminal = terminal.active();
+  auto next_status = Clock::now();
   output.say("klopfdog study-console: subject " + std::to_string(o.subject) + " on " + transport.url() +
              (recorder ? ", recording " + o.log_path : std::string()));
   experimenter.begin(Clock::now());
@@ -162,6 +170,10 @@ int run(const Options& o) {
       experimenter.key(key, Clock::now());
     }
     experimenter.tick(Clock::now());
+    if (terminal.active() && Clock::now() >= next_status) {
+      output.show_status(experimenter.status());
+      next_status += std::chrono::milliseconds(250);
+    }
   }
   if (recorder) recorder->stop_frames();
   const auto linger_until =
