@@ -1,57 +1,80 @@
-# Builds KLOPFBDY.BIN for the ERS-7 with Sony's OPEN-R SDK (mipsel-linux gcc 3.3,
-# stubgen2, mkbin). NOT RUN: no SDK or robot is reachable where this was written;
-# docs/deploy-ers7.md says what to check on first use.
+# KlopfBody, klopfdog's body object for the ERS-7, built the OPEN-R SDK's way: with Sony's
+# OPEN-R SDK 1.1.5 for the dog (mipsel-linux gcc 3.3), or with klopfdog's host SDK, which
+# the CMake build lays out in build/<preset>/openr-host-sdk, for the simulated ERS-7
+# (klopfdog ers7-emulator --memory-stick). docs/deploy-ers7.md has the first use on a dog.
 #
-#   make OPENRSDK_ROOT=/usr/local/OPEN_R_SDK          # build
-#   make install INSTALLDIR=/media/MEMSTICK/OPEN-R    # copy onto a prepared memory stick
+#   make OPENRSDK_ROOT=/usr/local/OPEN_R_SDK        # KlopfBody.bin
+#   make install INSTALLDIR=/media/MEMSTICK         # its memory stick: OPEN-R/MW/OBJS/KLOPFBDY.BIN
+#                                                   # (gzipped) and OPEN-R/MW/CONF, OPEN-R/SYSTEM/CONF
+#   make -C BUILDDIR -f $PWD/Makefile ...           # the same, building in BUILDDIR
+#
+# The stick also needs Sony's system files (OPEN-R/SYSTEM/OBJS) from the SDK's memory-stick
+# image, which klopfdog cannot ship; the emulator brings its own system objects.
 
-OPENRSDK_ROOT ?= /usr/local/OPEN_R_SDK
-INSTALLDIR    ?= ../../MS/OPEN-R
-CXX      = $(OPENRSDK_ROOT)/bin/mipsel-linux-g++
-STRIP    = $(OPENRSDK_ROOT)/bin/mipsel-linux-strip
-STUBGEN  = $(OPENRSDK_ROOT)/OPEN_R/bin/stubgen2
-MKBIN    = $(OPENRSDK_ROOT)/OPEN_R/bin/mkbin
-KLOPFDOG = ../..
-CXXFLAGS = -O2 -g -Wall -I. -I$(KLOPFDOG)/robot/include -I$(KLOPFDOG)/robot/protocol \
-           -I$(OPENRSDK_ROOT)/OPEN_R/include/R4000 -I$(OPENRSDK_ROOT)/OPEN_R/include \
-           -I$(OPENRSDK_ROOT)/OPEN_R/include/MCOOP
-LIBS     = -L$(OPENRSDK_ROOT)/OPEN_R/lib -lObjectComm -lOPENR -lInternet -lantMCOOP
-OCF      = KlopfBody.ocf
-TARGET   = KLOPFBDY.BIN
+OPENRSDK_ROOT?=/usr/local/OPEN_R_SDK
+SRCDIR:=$(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
+KLOPFDOG?=$(SRCDIR)/../..
+INSTALLDIR?=$(SRCDIR)/MS
+CXX=$(OPENRSDK_ROOT)/bin/mipsel-linux-g++
+STRIP=$(OPENRSDK_ROOT)/bin/mipsel-linux-strip
+MKBIN=$(OPENRSDK_ROOT)/OPEN_R/bin/mkbin
+STUBGEN=$(OPENRSDK_ROOT)/OPEN_R/bin/stubgen2
+MKBINFLAGS=-p $(OPENRSDK_ROOT)
+LIBS=-L$(OPENRSDK_ROOT)/OPEN_R/lib -lObjectComm -lOPENR -lInternet -lantMCOOP
+CXXFLAGS= \
+	-O2 \
+	-g \
+	-Wall \
+	-MMD \
+	-I. \
+	-I$(SRCDIR) \
+	-I$(KLOPFDOG)/robot/include \
+	-I$(KLOPFDOG)/robot/protocol \
+	-I$(OPENRSDK_ROOT)/OPEN_R/include/R4000 \
+	-I$(OPENRSDK_ROOT)/OPEN_R/include/MCOOP \
+	-I$(OPENRSDK_ROOT)/OPEN_R/include
 
-# The object, its link and safety rules, and the motion and action modules it shares with the simulator.
-OBJS = KlopfBody.o KlopfBodyStub.o link.o link_config.o safety.o ant_link.o wire.o sha256.o crc32.o nonce.o \
-       motion.o actions.o
-
-all: $(TARGET)
-
-KlopfBodyStub.cc def.h entry.h: stub.cfg
-	$(STUBGEN) stub.cfg
-
-KlopfBody.o: KlopfBodyStub.cc
-%.o: %.cc
-	$(CXX) $(CXXFLAGS) -c $< -o $@
-%.o: %.cpp
-	$(CXX) $(CXXFLAGS) -c $< -o $@
-motion.o: $(KLOPFDOG)/robot/motion/motion.cpp
-	$(CXX) $(CXXFLAGS) -c $< -o $@
-actions.o: $(KLOPFDOG)/robot/actions/actions.cpp
-	$(CXX) $(CXXFLAGS) -c $< -o $@
-# The wire protocol's codec and the robot's SHA-256/HMAC (docs/protocol.md).
-wire.o sha256.o crc32.o nonce.o: %.o: $(KLOPFDOG)/robot/protocol/%.cpp
-	$(CXX) $(CXXFLAGS) -c $< -o $@
-
-$(TARGET): $(OBJS) $(OCF)
-	$(MKBIN) -p $(OPENRSDK_ROOT) -o KlopfBody.bin $(OCF) $(OBJS) $(LIBS)
-	$(STRIP) KlopfBody.bin
-	cp KlopfBody.bin $(TARGET)
-
-install: $(TARGET)
-	mkdir -p $(INSTALLDIR)/MW/OBJS $(INSTALLDIR)/MW/CONF
-	cp $(TARGET) $(INSTALLDIR)/MW/OBJS/$(TARGET)
-	cp MS/OPEN-R/MW/CONF/OBJECT.CFG MS/OPEN-R/MW/CONF/CONNECT.CFG $(INSTALLDIR)/MW/CONF/
-
-clean:
-	rm -f *.o KlopfBody.bin $(TARGET) KlopfBodyStub.* def.h entry.h *.snap.* *.elf
+# The object, its link and safety rules, and the motion, action and wire-protocol modules it
+# shares with the PC (docs/protocol.md).
+OBJS=KlopfBodyStub.o KlopfBody.o link.o link_config.o safety.o ant_link.o \
+	motion.o actions.o wire.o sha256.o crc32.o nonce.o
+vpath %.cc $(SRCDIR)
+vpath %.cpp $(SRCDIR) $(KLOPFDOG)/robot/motion $(KLOPFDOG)/robot/actions $(KLOPFDOG)/robot/protocol
+vpath %.cfg $(SRCDIR)
+vpath %.ocf $(SRCDIR)
 
 .PHONY: all install clean
+
+all: KlopfBody.bin
+
+%.o: %.cc
+	$(CXX) $(CXXFLAGS) -o $@ -c $<
+
+%.o: %.cpp
+	$(CXX) $(CXXFLAGS) -o $@ -c $<
+
+KlopfBodyStub.cc: stub.cfg
+	$(STUBGEN) $^
+
+def.h entry.h KlopfBodyStub.h: KlopfBodyStub.cc ;
+
+KlopfBodyStub.o KlopfBody.o: def.h entry.h KlopfBodyStub.h
+
+KlopfBody.bin: $(OBJS) KlopfBody.ocf
+	$(MKBIN) $(MKBINFLAGS) -o $@ $^ $(LIBS)
+	$(STRIP) $@
+
+install: KlopfBody.bin
+	mkdir -p $(INSTALLDIR)/OPEN-R/MW/OBJS $(INSTALLDIR)/OPEN-R/MW/CONF $(INSTALLDIR)/OPEN-R/SYSTEM/CONF
+	gzip -c KlopfBody.bin > $(INSTALLDIR)/OPEN-R/MW/OBJS/KLOPFBDY.BIN
+	for f in MW/CONF/OBJECT.CFG MW/CONF/CONNECT.CFG SYSTEM/CONF/WLANCONF.TXT; do \
+		cmp -s $(SRCDIR)/MS/OPEN-R/$$f $(INSTALLDIR)/OPEN-R/$$f || \
+		cp $(SRCDIR)/MS/OPEN-R/$$f $(INSTALLDIR)/OPEN-R/$$f || exit 1; \
+	done
+
+clean:
+	rm -f *.o *.d *.bin *.elf *.snap.cc
+	rm -f KlopfBodyStub.h KlopfBodyStub.cc def.h entry.h
+	rm -f $(INSTALLDIR)/OPEN-R/MW/OBJS/KLOPFBDY.BIN
+
+-include $(OBJS:.o=.d)

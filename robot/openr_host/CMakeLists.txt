@@ -1,12 +1,16 @@
 # The host stand-in for the OPEN-R API subset klopfdog's on-robot objects use
 # (docs/openr.md has the table of what mirrors which SDK header). The headers are
 # C++98, because the objects include them; the runtime behind them is C++20.
-include(${CMAKE_CURRENT_SOURCE_DIR}/OpenrStub.cmake)
-
-add_library(klopfdog_openr_host STATIC src/objcomm.cpp src/runtime.cpp src/ant.cpp)
+#
+# The runtime is a shared library: the host SDK's OPEN_R/lib/libOPENR.so (sdk/), which the
+# emulator links and every object's .bin (mkbin) links against, so one runtime serves both.
+add_library(klopfdog_openr_host SHARED src/objcomm.cpp src/runtime.cpp src/ant.cpp src/ms_files.cpp)
 target_include_directories(klopfdog_openr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                      ${CMAKE_CURRENT_SOURCE_DIR}/include/R4000
+                                                      ${CMAKE_CURRENT_SOURCE_DIR}/include/MCOOP
                                                       ${PROJECT_SOURCE_DIR}/robot/include)
 klopfdog_warnings(klopfdog_openr_host)
+add_subdirectory(sdk)
 
 # The stand-in's public headers alone must compile as C++98.
 add_library(klopfdog_openr_host_headers_cxx98 OBJECT headers_cxx98.cc)

@@ -23,3 +23,16 @@ add_test(NAME openr.emulator_cli
          COMMAND $<TARGET_FILE:klopfdog> ers7-emulator --seconds 2 --port 0 --no-camera)
 set_tests_properties(openr.emulator_cli PROPERTIES PASS_REGULAR_EXPRESSION "listening on 127.0.0.1:[0-9]+.*cycles 6[0-9], start lateness")
 set_tests_properties(openr.cxx98_sources openr.emulator_cli PROPERTIES LABELS openr)
+
+# The host OPEN-R SDK (robot/openr_host/sdk): its tools alone, and robot/openr/Makefile run
+# through it out of the source tree, its memory stick checked and its .bin dlopen'ed as the
+# emulator's loader does.
+add_executable(openr_bin_check bin_check.cpp)
+target_link_libraries(openr_bin_check PRIVATE klopfdog_openr_host ${CMAKE_DL_LIBS})
+klopfdog_warnings(openr_bin_check)
+add_test(NAME openr.sdk_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk_tools.sh ${KLOPFDOG_OPENR_SDK}
+                                      ${CMAKE_CURRENT_BINARY_DIR}/sdk_tools)
+add_test(NAME openr.makefile_klopfbody
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/makefile_build.sh ${KLOPFDOG_GNU_MAKE} ${KLOPFDOG_OPENR_SDK}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/makefile_klopfbody $<TARGET_FILE:openr_bin_check>)
+set_tests_properties(openr.sdk_tools openr.makefile_klopfbody PROPERTIES LABELS openr TIMEOUT 300)
