@@ -1,0 +1,13 @@
+# frames16: one joint swept by 16-frame command buffers (8 ms a frame).
+#   make OPENRSDK_ROOT=/usr/local/OPEN_R_SDK          build every component
+#   make install OPENRSDK_ROOT=...                     put the objects on MS/ (the memory-stick tree)
+COMPONENTS = Sweep16
+INSTALLDIR = $(shell pwd)/MS
+TARGETS    = all install clean
+
+.PHONY: $(TARGETS)
+
+$(TARGETS):
+	for dir in $(COMPONENTS); do \
+		(cd $$dir && $(MAKE) INSTALLDIR=$(INSTALLDIR) $@) || exit 1; \
+	done

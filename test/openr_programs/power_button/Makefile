@@ -1,0 +1,13 @@
+# power_button: klopfdog's power monitor (robot/openr/PowerMonitor) beside a program holding the head.
+#   make OPENRSDK_ROOT=/usr/local/OPEN_R_SDK          build every component
+#   make install OPENRSDK_ROOT=...                     put the objects on MS/ (the memory-stick tree)
+COMPONENTS = PowerMonitor Holder
+INSTALLDIR = $(shell pwd)/MS
+TARGETS    = all install clean
+
+.PHONY: $(TARGETS)
+
+$(TARGETS):
+	for dir in $(COMPONENTS); do \
+		(cd $$dir && $(MAKE) INSTALLDIR=$(INSTALLDIR) $@) || exit 1; \
+	done
