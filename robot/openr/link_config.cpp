@@ -37,6 +37,23 @@ bool parse_int(const char* text, int low, int high, int* value) {
   return true;
 }
 
+/* 2..64 hex digits, an even number, into the 32-byte seed (the rest zero). */
+bool parse_seed(const char* text, uint8_t seed[32]) {
+  const size_t n = strlen(text);
+  if (n == 0 || n % 2 != 0 || n > 64) return false;
+  memset(seed, 0, 32);
+  for (size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    const int v = c >= '0' && c <= '9'   ? c - '0'
+                  : c >= 'a' && c <= 'f' ? c - 'a' + 10
+                  : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                         : -1;
+    if (v < 0) return false;
+    seed[i / 2] = static_cast<uint8_t>(i % 2 == 0 ? v << 4 : seed[i / 2] | v);
+  }
+  return true;
+}
+
 bool apply(const char* name, const char* value, LinkConfig* config) {
   if (strcmp(name, "key") == 0) {
     config->key_size = protocol::parse_key_text(value, config->key);
@@ -49,6 +66,8 @@ bool apply(const char* name, const char* value, LinkConfig* config) {
     config->camera_scale = scale;
     return true;
   }
+  if (strcmp(name, "nonce_seed") == 0) return parse_seed(value, config->nonce_seed);
+  if (strcmp(name, "report_motion") == 0) return parse_int(value, 0, 1, &config->report_motion);
   return false;
 }
 
@@ -79,7 +98,8 @@ bool parse_link_config(const char* text, LinkConfig* config, char* error, size_t
       ok = apply(line, value, config);
     }
     if (!ok) {
-      snprintf(error, error_size, "line %d: expected key, camera_fps or camera_scale = a valid value",
+      snprintf(error, error_size,
+               "line %d: expected key, camera_fps, camera_scale, nonce_seed or report_motion = a valid value",
                number);
       return false;
     }

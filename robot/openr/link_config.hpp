@@ -5,6 +5,10 @@
  *   key = 32..128 hex digits      the pre-shared key, the same as the PC's --key-file
  *   camera_fps = 8                 at most this many camera images a second (0: none)
  *   camera_scale = 2               1: 208 x 160, 2: 104 x 80, 4: 52 x 40
+ *   nonce_seed = up to 64 hex digits   stirred into the nonce pool (the emulator sets it:
+ *                                  its simulated sensors are deterministic, a dog's are not)
+ *   report_motion = 0              1: print a "motion ..." line whenever the action, walking
+ *                                  or safety state changes (the emulator's --report-motion)
  *
  * Without a valid key the dog refuses every handshake. C++98, no heap. */
 #ifndef KLOPFDOG_ROBOT_OPENR_LINK_CONFIG_HPP
@@ -24,6 +28,7 @@ struct LinkConfig {
   int camera_fps;
   int camera_scale;
   uint8_t nonce_seed[32]; /* stirred into the nonce pool; zeros when none */
+  int report_motion;      /* 1: print motion changes (OSYSPRINT) */
 };
 
 /* 8 fps of the 104 x 80 layer, no key. */
