@@ -10,6 +10,8 @@ using namespace protocol;
 
 namespace {
 const int kWatchdogMs = 500;
+/* antStackRef takes a char*, not a const char*. */
+char kIpStackName[] = "IPStack";
 const int kChunkFrameBytes = kHeaderBytes + kCameraChunkHeaderBytes + kCameraChunkDataBytes + kTrailerBytes;
 }  // namespace
 
@@ -60,7 +62,7 @@ bool AntLink::start(OID& self, const Entries& entries, Port port, const LinkConf
   nonces_.stir(config_.nonce_seed, sizeof config_.nonce_seed);
   if (config_.key_size == 0)
     OSYSLOG1((osyslogWARNING, "klopfdog: no link key configured; every PC is refused"));
-  stack_ = antStackRef("IPStack");
+  stack_ = antStackRef(kIpStackName);
   antEnvCreateSharedBufferMsg send_msg(kSendBytes);
   antEnvCreateSharedBufferMsg receive_msg(kReceiveBytes);
   antEnvCreateEndpointMsg endpoint_msg(EndpointType_TCP, kSendBytes + kReceiveBytes);

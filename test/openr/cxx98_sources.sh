@@ -1,11 +1,12 @@
 #!/bin/sh
 # cxx98_sources.sh CXX HOST_INCLUDE ROBOT_INCLUDE OPENR_DIR STUB_DIR SOURCE...
 # Compiles each on-robot source as C++98 (-Wall -Wextra -Wpedantic -Werror), as
-# Sony's gcc 3.3 would need, and also for a 32-bit target when the compiler can.
+# Sony's gcc 3.3 would need, and also for a 32-bit target when the compiler can. The
+# host include directories are the SDK's three: include, include/MCOOP, include/R4000.
 set -e
 cxx=$1 host=$2 robot=$3 openr=$4 stub=$5
 shift 5
-flags="-std=c++98 -Wall -Wextra -Wpedantic -Werror -Wno-long-long -I$host -I$robot -I$openr -I$stub"
+flags="-std=c++98 -Wall -Wextra -Wpedantic -Werror -Wno-long-long -I$host -I$host/MCOOP -I$host/R4000 -I$robot -I$openr -I$stub"
 # Headers the sources share with other parts (the wire protocol), when given.
 [ -n "$KLOPFDOG_CXX98_EXTRA_INCLUDE" ] && flags="$flags -I$KLOPFDOG_CXX98_EXTRA_INCLUDE"
 m32=""

@@ -2,22 +2,39 @@
 // Send queues an operation; poll_network completes what the sockets allow and
 // replies to the object's Extra entry with the completed message, as the stack's
 // asynchronous replies do on the robot. Nothing blocks; nothing allocates after the
-// endpoints exist.
+// endpoints exist. UDP endpoints are declared (UDPEndpointMsg.h) but not made.
+//
+// The SDK's handles keep their own fields, which belong to the stack: an endpoint's
+// antModuleRef is (its Endpoint, its index), an antSharedBuffer's cookie the host
+// address of its memory, the IP stack's antStackRef the OID of kIpStack below.
 #include <EndpointTypes.h>
 #include <TCPEndpointMsg.h>
 #include <ant.h>
-#include <arpa/inet.h>
 #include <fcntl.h>
-#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "ant_socket.hpp"
 #include "internal.hpp"
+
+// The stack's side of antSharedBuffer (a friend of it, by the SDK's name).
+class antSharedBufferManager {
+ public:
+  static void assign(antSharedBuffer& buffer, MemoryRegionID region, void* address, uint32 size) {
+    buffer.region = region;
+    buffer.base = nullptr;
+    buffer.size = size;
+    buffer.cookie = address;
+  }
+  static void* address(const antSharedBuffer& buffer) { return buffer.cookie; }
+  static void set_base(antSharedBuffer& buffer, void* base) { buffer.base = base; }
+};
 
 namespace openr_host {
 
@@ -25,10 +42,16 @@ namespace {
 
 Impl& impl() { return Runtime::current()->impl(); }
 
+antModuleRef module_ref(Impl& i, int index) {
+  return antModuleRef(&i.endpoints[static_cast<std::size_t>(index)], static_cast<uint32>(index));
+}
+
 Endpoint* endpoint_of(const antModuleRef& ref) {
   Impl& i = impl();
-  return ref.index >= 0 && ref.index < i.endpoint_count ? &i.endpoints[static_cast<std::size_t>(ref.index)]
-                                                        : nullptr;
+  for (int k = 0; k < i.endpoint_count; ++k) {
+    if (module_ref(i, k) == ref) return &i.endpoints[static_cast<std::size_t>(k)];
+  }
+  return nullptr;
 }
 
 void make_nonblocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL, 0) | O_NONBLOCK); }
@@ -37,24 +60,12 @@ void make_nonblocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL, 0) | O_NON
 // unless the runtime's configuration says otherwise.
 bool open_listener(Endpoint& e, int robot_port, int override_port) {
   if (e.listen_fd >= 0) return true;
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  int bound_port = -1;
+  const int fd = open_loopback_listener(override_port >= 0 ? override_port : robot_port, &bound_port);
   if (fd < 0) return false;
-  const int yes = 1;
-  setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = htons(static_cast<uint16_t>(override_port >= 0 ? override_port : robot_port));
-  if (bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || listen(fd, 1) != 0) {
-    close(fd);
-    return false;
-  }
-  socklen_t length = sizeof address;
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  make_nonblocking(fd);
   e.listen_fd = fd;
   e.robot_port = robot_port;
-  e.bound_port = ntohs(address.sin_port);
+  e.bound_port = bound_port;
   return true;
 }
 
@@ -124,6 +135,7 @@ void reply(Impl& i, PendingOp& op) {
   const Selector selector = op.selector;
   op.used = false;
   ObjectRecord& record = i.objects[static_cast<std::size_t>(object)];
+  InObject in(i, object);  // the handler's log lines carry the object's name
   for (int x = 0; x < record.type->extras; ++x) {
     if (record.type->extra_selectors[x] == selector) record.type->extra[x](*record.object, message);
   }
@@ -166,35 +178,64 @@ void Runtime::poll_network(int timeout_ms) {
 
 // ---- the ANT messages ----
 
-antStackRef::antStackRef(const char* name) : valid_(std::strcmp(name, "IPStack") == 0) {}
+namespace {
+// The IP stack: its antStackRef holds the OID of this.
+char kIpStack;
+OID ip_stack() { return OID(&kIpStack); }
+}  // namespace
+
+antStackRef::antStackRef(char* name_) : disp(0) {
+  if (std::strcmp(name_, "IPStack") == 0)
+    oid = ip_stack();
+  else
+    oid.MakeInvalid();
+}
+
+antStackRef::~antStackRef() {}
+
+boolean antEnvMsg::myOIDValid = 0;  // not FALSE: Types.h makes it NULL
+OID antEnvMsg::myOID;
+
+// The stack's modules answer themselves (poll_network); an object never needs to.
+antError antEnvMsg::Reply() { return ANT_FAIL; }
+
+int32 antEnvMsg::GetOperation() { return dstOperation; }
+OID& antEnvMsg::GetSender() { return sender; }
 
 antEnvMsg* antEnvMsg::Receive(ANTENVMSG msg) { return static_cast<antEnvMsg*>(msg); }
 
-antError antEnvMsg::Send(antStackRef target, OID& sender, int32 selector, int size) {
+antError antEnvMsg::Send(antStackRef target, OID& sender_, int32 selector, int size) {
   openr_host::Impl& i = openr_host::impl();
-  if (!target.IsValid() || size > static_cast<int>(sizeof(openr_host::PendingOp::message))) return ANT_FAIL;
-  const int object = i.object_of(sender);
+  if (target.get_oid() != ip_stack() || size > static_cast<int>(sizeof(openr_host::PendingOp::message)))
+    return ANT_FAIL;
+  const int object = i.object_of(sender_);
   if (object < 0) return ANT_FAIL;
   for (openr_host::PendingOp& op : i.ops) {
     if (op.used) continue;
+    sender = sender_;
+    msgSize = size;
+    invocationType = ANTENVMSG_SEND;
+    contInfo = antEnvMsgContInfo(sender_, static_cast<uint32>(selector));
     op.used = true;
     op.object = object;
     op.selector = static_cast<Selector>(selector);
     op.size = size;
     op.sent = 0;
-    std::memcpy(op.message, this, static_cast<std::size_t>(size));
+    std::memcpy(op.message, static_cast<const void*>(this), static_cast<std::size_t>(size));
     return ANT_SUCCESS;
   }
   return ANT_NOMEMORY;
 }
 
-antError antEnvMsg::Call(antStackRef target, int) {
+antError antEnvMsg::Call(antStackRef target, int size) {
   openr_host::Impl& i = openr_host::impl();
-  if (!target.IsValid()) return ANT_FAIL;
+  if (target.get_oid() != ip_stack()) return ANT_FAIL;
+  msgSize = size;
+  invocationType = ANTENVMSG_CALL;
   if (dstOperation == antEnv_Operation_CreateSharedBuffer) {
     auto* msg = static_cast<antEnvCreateSharedBufferMsg*>(this);
     const MemoryRegionID id = i.allocate(msg->size);
-    msg->buffer.HostAssign(i.memory[id].get(), msg->size);
+    antSharedBufferManager::assign(msg->buffer, id, i.memory[id].get(), msg->size);
     msg->error = ANT_SUCCESS;
     return ANT_SUCCESS;
   }
@@ -204,9 +245,97 @@ antError antEnvMsg::Call(antStackRef target, int) {
       msg->error = ANT_FAIL;
       return ANT_FAIL;
     }
-    msg->moduleRef.index = i.endpoint_count++;
+    msg->moduleRef = openr_host::module_ref(i, i.endpoint_count++);
     msg->error = ANT_SUCCESS;
     return ANT_SUCCESS;
   }
   return ANT_FAIL;
 }
+
+antError antSharedBuffer::Map() {
+  void* address = antSharedBufferManager::address(*this);
+  antSharedBufferManager::set_base(*this, address);
+  return address != nullptr ? ANT_SUCCESS : ANT_FAIL;
+}
+
+antError antSharedBuffer::UnMap() {
+  antSharedBufferManager::set_base(*this, nullptr);
+  return ANT_SUCCESS;
+}
+
+// ---- addresses and printing ----
+
+const IPAddress IP_ADDR_ANY(0);
+const IPAddress IP_ADDR_BROADCAST(static_cast<uint32>(0xffffffffu));
+
+IPAddress::IPAddress(byte _b1, byte _b2, byte _b3, byte _b4)
+    : address((uint32(_b1) << 24) | (uint32(_b2) << 16) | (uint32(_b3) << 8) | uint32(_b4)) {}
+
+// A dotted quad; 0 when str is not one.
+IPAddress::IPAddress(const char* str) : address(0) {
+  unsigned parts[4];
+  char end = 0;
+  if (std::sscanf(str, "%u.%u.%u.%u%c", &parts[0], &parts[1], &parts[2], &parts[3], &end) != 4) return;
+  for (unsigned part : parts) {
+    if (part > 255) return;
+  }
+  address = (parts[0] << 24) | (parts[1] << 16) | (parts[2] << 8) | parts[3];
+}
+
+// Writes number (0..255) in decimal, a dot before it unless first; returns the end.
+char* IPAddress::intToAscii(char* buffer, int number, bool first) const {
+  return buffer + std::sprintf(buffer, first ? "%d" : ".%d", number);
+}
+
+char* IPAddress::GetAsString(char* buffer) const {
+  char* at = buffer;
+  for (int shift = 24; shift >= 0; shift -= 8)
+    at = intToAscii(at, static_cast<int>((address >> shift) & 0xff), shift == 24);
+  return buffer;
+}
+
+OSTREAM& IPAddress::print(OSTREAM& os) const {
+  char text[16];
+  return os << GetAsString(text);
+}
+
+OSTREAM& antModuleRef::Print(OSTREAM& _os) const { return _os << "antModuleRef(" << index << ")"; }
+OSTREAM& operator<<(OSTREAM& _os, const antModuleRef& _ref) { return _ref.Print(_os); }
+
+const char* antErrorString(antError error) {
+  switch (error) {
+    case ANT_SUCCESS: return "ANT_SUCCESS";
+    case ANT_FAIL: return "ANT_FAIL";
+    case ANT_NOMEMORY: return "ANT_NOMEMORY";
+    case ANT_INVALIDPTR: return "ANT_INVALIDPTR";
+    case ANT_NO_STATE_TRANSITION: return "ANT_NO_STATE_TRANSITION";
+    case ANT_SDU_BADRANGE: return "ANT_SDU_BADRANGE";
+    case ANT_SDU_NOMORE_DATACELL: return "ANT_SDU_NOMORE_DATACELL";
+    case ANT_SDU_NOOWNER: return "ANT_SDU_NOOWNER";
+    case ANT_SDUPOOL_ALLOCATED: return "ANT_SDUPOOL_ALLOCATED";
+    case ANT_SDUPOOL_NOTASSIGNED: return "ANT_SDUPOOL_NOTASSIGNED";
+    case ANT_QUEUE_EMPTY: return "ANT_QUEUE_EMPTY";
+    case ANT_QUEUE_STATE: return "ANT_QUEUE_STATE";
+    case ANT_QUEUE_CLOSED: return "ANT_QUEUE_CLOSED";
+    case ANT_QUEUE_REJECTED: return "ANT_QUEUE_REJECTED";
+    case ANT_QUEUE_BLOCKED: return "ANT_QUEUE_BLOCKED";
+    case ANT_INVALIDMODULEID: return "ANT_INVALIDMODULEID";
+    case ANT_TMR_TYPE_INVALID: return "ANT_TMR_TYPE_INVALID";
+    case ANT_TMR_MAXNMBR_REACHED: return "ANT_TMR_MAXNMBR_REACHED";
+    case ANT_NOMESSAGES: return "ANT_NOMESSAGES";
+    case ANT_NAMING_ENTRY_EXISTS: return "ANT_NAMING_ENTRY_EXISTS";
+    case ANT_NAMING_NO_SUCH_NAME: return "ANT_NAMING_NO_SUCH_NAME";
+    case ANT_NAMING_NAME_INVALID: return "ANT_NAMING_NAME_INVALID";
+    case ANT_REGISTRY_DUPLICATE_KEY: return "ANT_REGISTRY_DUPLICATE_KEY";
+    case ANT_REGISTRY_NO_KEY: return "ANT_REGISTRY_NO_KEY";
+    case ANT_REGISTRY_WRONG_TYPE: return "ANT_REGISTRY_WRONG_TYPE";
+    case ANT_REGISTRY_INVALID_KEY: return "ANT_REGISTRY_INVALID_KEY";
+    case ANT_REGISTRY_INVALID_VALUE: return "ANT_REGISTRY_INVALID_VALUE";
+    case ANT_ENDPOINT_NOFACTORY: return "ANT_ENDPOINT_NOFACTORY";
+    case ANT_NOT_INITIALIZED: return "ANT_NOT_INITIALIZED";
+    case ANT_INITIALIZING: return "ANT_INITIALIZING";
+  }
+  return "ANT_?";
+}
+
+OSTREAM& operator<<(OSTREAM& os, antError error) { return os << antErrorString(error); }
