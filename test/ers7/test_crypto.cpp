@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "crc32.hpp"
-#include "openssl_mac.hpp"
 #include "sha256.hpp"
+#ifndef KLOPFDOG_ROBOT_SIDE_ONLY  // test/m32 builds the robot's half alone, as a 32-bit program
+#include "openssl_mac.hpp"
+#endif
 #include "wire.hpp"
 
 using namespace klopfdog;
@@ -90,6 +92,7 @@ TEST(HmacSha256, Rfc4231TestCases) {
       "9b09ffa71b942fcb27635fbcd5b0e944bfdc63644f0713938a7f51535c3a35e2");
 }
 
+#ifndef KLOPFDOG_ROBOT_SIDE_ONLY
 TEST(Crypto, RobotAndOpenSslAgreeOnRandomInputs) {
   std::mt19937 random(20260613);
   const ers7_link::OpenSslMac openssl;
@@ -113,6 +116,7 @@ TEST(Crypto, RobotAndOpenSslAgreeOnRandomInputs) {
         << "HMAC, trial " << trial << ", key " << key.size() << " bytes";
   }
 }
+#endif
 
 TEST(Crc32, CheckValue) {
   const auto data = bytes_of("123456789");

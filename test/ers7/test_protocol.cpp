@@ -8,9 +8,16 @@
 
 #include "crc32.hpp"
 #include "link_config.hpp"
+#include "wire.hpp"
+#ifndef KLOPFDOG_ROBOT_SIDE_ONLY
 #include "openssl_mac.hpp"
 #include "pc_session.hpp"
-#include "wire.hpp"
+#else  // test/m32 builds the robot's half alone, as a 32-bit program: no PC session, no OpenSSL
+#include <array>
+namespace klopfdog::ers7_link {
+using Frame = std::array<std::uint8_t, protocol::kMaxFrameBytes>;
+}
+#endif
 
 using namespace klopfdog;
 using namespace klopfdog::protocol;
@@ -221,6 +228,7 @@ TEST(ReplayWindow, EachSequenceNumberOnceAndReorderingWithin64) {
   EXPECT_FALSE(w.accept(100));
 }
 
+#ifndef KLOPFDOG_ROBOT_SIDE_ONLY
 TEST(Handshake, PcSessionAndTheRobotsComputationsAgree) {
   const std::vector<std::uint8_t> psk(kKey, kKey + 32);
   const ers7_link::OpenSslMac openssl;
@@ -263,6 +271,7 @@ TEST(Handshake, PcSessionAndTheRobotsComputationsAgree) {
   ASSERT_EQ(parse_frame(challenge_frame.data(), challenge_size, &v), kParsed);
   EXPECT_EQ(pc2.answer_challenge(v, out), 0);
 }
+#endif
 
 TEST(KeyAndConfigText, ParseOrRefuse) {
   std::uint8_t key[kMaxKeyBytes];
@@ -279,5 +288,14 @@ TEST(KeyAndConfigText, ParseOrRefuse) {
   EXPECT_EQ(config.camera_fps, 5);
   EXPECT_EQ(config.camera_scale, 2);
   EXPECT_FALSE(openr::parse_link_config("camera_scale = 3\n", &config, error, sizeof error));
-  EXPECT_STREQ(error, "line 1: expected key, camera_fps or camera_scale = a valid value");
+  EXPECT_STREQ(error, "line 1: expected key, camera_fps, camera_scale, nonce_seed or report_motion = a valid value");
+  EXPECT_TRUE(openr::parse_link_config("nonce_seed = 00ff10\nreport_motion = 1\n", &config, error, sizeof error));
+  EXPECT_EQ(config.nonce_seed[0], 0x00);
+  EXPECT_EQ(config.nonce_seed[1], 0xff);
+  EXPECT_EQ(config.nonce_seed[2], 0x10);
+  EXPECT_EQ(config.nonce_seed[3], 0x00);
+  EXPECT_EQ(config.report_motion, 1);
+  EXPECT_FALSE(openr::parse_link_config("nonce_seed = 0g\n", &config, error, sizeof error)) << "not hex";
+  EXPECT_FALSE(openr::parse_link_config("nonce_seed = 012\n", &config, error, sizeof error)) << "odd";
+  EXPECT_FALSE(openr::parse_link_config("report_motion = 2\n", &config, error, sizeof error));
 }
