@@ -214,7 +214,7 @@ void KlopfBody::new_command_regions() {
 
 /* ---- the sensor frame ---- */
 
-void KlopfBody::resolve_sensor_indices(const OSensorFrameVectorData& vector) {
+void KlopfBody::resolve_sensor_indices(OSensorFrameVectorData& vector) {
   for (int j = 0; j < ers7::kJointCount; ++j) joint_index_[j] = -1;
   for (int s = 0; s < kBodySensorCount; ++s) sensor_index_[s] = -1;
   for (int i = 0; i < static_cast<int>(vector.vectorInfo.numData); ++i) {
@@ -229,7 +229,7 @@ void KlopfBody::resolve_sensor_indices(const OSensorFrameVectorData& vector) {
   indices_resolved_ = true;
 }
 
-void KlopfBody::read_samples(const OSensorFrameVectorData& vector) {
+void KlopfBody::read_samples(OSensorFrameVectorData& vector) {
   const int first = joint_index_[0] >= 0 ? joint_index_[0] : 0;
   frame_.frame_number = vector.GetInfo(first)->frameNumber;
   frame_.sample_count = ers7::kFramesPerUpdate;
@@ -262,7 +262,9 @@ void KlopfBody::read_samples(const OSensorFrameVectorData& vector) {
 }
 
 void KlopfBody::NotifySensor(const ONotifyEvent& event) {
-  const OSensorFrameVectorData* vector = static_cast<const OSensorFrameVectorData*>(event.Data(0));
+  /* The SDK's GetInfo and GetData are non-const: the vector is taken as the samples do. */
+  OSensorFrameVectorData* vector =
+      const_cast<OSensorFrameVectorData*>(static_cast<const OSensorFrameVectorData*>(event.Data(0)));
   if (!indices_resolved_) resolve_sensor_indices(*vector);
   read_samples(*vector);
   ++sensor_frames_;

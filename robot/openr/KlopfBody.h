@@ -91,8 +91,8 @@ class KlopfBody : public OObject {
   void open_primitives();
   void load_link_settings();
   void new_command_regions();
-  void resolve_sensor_indices(const OSensorFrameVectorData& vector);
-  void read_samples(const OSensorFrameVectorData& vector);
+  void resolve_sensor_indices(OSensorFrameVectorData& vector);
+  void read_samples(OSensorFrameVectorData& vector);
   void watch_power();
   void take_link_commands();
   void carry_out(const klopfdog::openr::LinkCommand& command);

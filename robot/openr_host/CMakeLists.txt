@@ -4,7 +4,8 @@
 #
 # The runtime is a shared library: the host SDK's OPEN_R/lib/libOPENR.so (sdk/), which the
 # emulator links and every object's .bin (mkbin) links against, so one runtime serves both.
-add_library(klopfdog_openr_host SHARED src/objcomm.cpp src/runtime.cpp src/ant.cpp src/ant_socket.cpp src/ms_files.cpp)
+add_library(klopfdog_openr_host SHARED src/objcomm.cpp src/runtime.cpp src/ant.cpp src/ant_socket.cpp src/ms_files.cpp
+                                       src/sdk_classes.cpp)
 target_include_directories(klopfdog_openr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/include/R4000
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/include/MCOOP
@@ -15,5 +16,6 @@ add_subdirectory(sdk)
 # The stand-in's public headers alone must compile as C++98.
 add_library(klopfdog_openr_host_headers_cxx98 OBJECT headers_cxx98.cc)
 target_include_directories(klopfdog_openr_host_headers_cxx98 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
-                           ${CMAKE_CURRENT_SOURCE_DIR}/include/MCOOP ${CMAKE_CURRENT_SOURCE_DIR}/include/R4000)
+                           ${CMAKE_CURRENT_SOURCE_DIR}/include/MCOOP ${CMAKE_CURRENT_SOURCE_DIR}/include/R4000
+                           ${CMAKE_CURRENT_SOURCE_DIR}/headers_cxx98)
 klopfdog_cxx98(klopfdog_openr_host_headers_cxx98)

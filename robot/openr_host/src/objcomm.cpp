@@ -10,25 +10,7 @@
 
 #include "internal.hpp"
 
-// ---- RCRegion ----
-
-RCRegion::RCRegion() : base_(nullptr), size_(0), memID_(0), offset_(0), references_(1), owns_memory_(false) {}
-RCRegion::RCRegion(size_t size)
-    : base_(new char[size]), size_(size), memID_(0), offset_(0), references_(1), owns_memory_(true) {}
-RCRegion::RCRegion(MemoryRegionID memID, offset_t offset, void* base, size_t size)
-    : base_(static_cast<char*>(base)),
-      size_(size),
-      memID_(memID),
-      offset_(offset),
-      references_(1),
-      owns_memory_(false) {}
-RCRegion::~RCRegion() {
-  if (owns_memory_) delete[] base_;
-}
-void RCRegion::AddReference() { ++references_; }
-void RCRegion::RemoveReference() {
-  if (--references_ == 0) delete this;
-}
+// RCRegion and OSystemEvent: sdk_classes.cpp.
 
 // ---- OObject ----
 

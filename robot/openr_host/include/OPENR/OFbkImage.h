@@ -1,31 +1,37 @@
-/* Host stand-in for <OPENR/OFbkImage.h>: one band of a camera layer. The bands of a
- * YCrCb layer are interleaved row by row (Y row, Cr row, Cb row, ...), so a band
- * starts band * width bytes into the layer and skips the other bands' rows.
- * The SDK's row interleaving is inferred, not verified (docs/openr.md). C++98. */
-#ifndef KLOPFDOG_OPENR_HOST_OFBKIMAGE_H
-#define KLOPFDOG_OPENR_HOST_OFBKIMAGE_H
+/* klopfdog host OPEN-R: OFbkImage, one band of one camera layer. The last row of a
+ * band is the frame's tag, not pixels: its first two bytes are the field counter,
+ * bytes 4..11 how many pixels each colour detection channel found. */
+#ifndef KLOPFDOG_OPENR_OFBKIMAGE_H
+#define KLOPFDOG_OPENR_OFBKIMAGE_H
 
 #include <OPENR/ODataFormats.h>
 
-enum OFbkImageBand {
-  ofbkimageBAND_Y = 0,
-  ofbkimageBAND_Cr = 1,
-  ofbkimageBAND_Cb = 2,
-  ofbkimageBAND_CDT = 3,
-  ofbkimageBAND_Y_LH = 4,
-  ofbkimageBAND_Y_HL = 5,
-  ofbkimageBAND_Y_HH = 6
-};
+typedef longword OFbkImageBand;
+const OFbkImageBand ofbkimageBAND_Y = 0; /* Y, the low-pass band of the high-pass bands */
+const OFbkImageBand ofbkimageBAND_Cr = 1;
+const OFbkImageBand ofbkimageBAND_Cb = 2;
+const OFbkImageBand ofbkimageBAND_CDT = 3;
+const OFbkImageBand ofbkimageBAND_Y_LH = 4;
+const OFbkImageBand ofbkimageBAND_Y_HL = 5;
+const OFbkImageBand ofbkimageBAND_Y_HH = 6;
 
 class OFbkImage {
  public:
   OFbkImage(OFbkImageInfo* info, byte* data, OFbkImageBand band);
-  bool IsValid() const { return image_ != 0; }
+  ~OFbkImage();
+  OFbkImage& operator=(const OFbkImage& fbk_image);
+
+  bool IsValid() const { return image_ != 0 ? true : false; }
   byte* Pointer() const { return image_; }
   int Width() const { return width_; }
   int Height() const { return height_; }
+  /* Bytes between the end of one row of the band and the start of the next. */
   int Skip() const { return skip_; }
-  byte Pixel(int x, int y) const { return image_[(width_ + skip_) * y + x]; }
+
+  inline byte Pixel(int x, int y) const;
+  inline word FieldCounter() const;
+  inline byte ColorFrequency(OCdtChannel chan) const;
+  longword GetTagInfo();
 
  private:
   byte* image_;
@@ -33,5 +39,30 @@ class OFbkImage {
   int height_;
   int skip_;
 };
+
+byte OFbkImage::Pixel(int x, int y) const { return *(image_ + (width_ + skip_) * y + x); }
+
+/* The tag's field counter, little-endian in its first two bytes. */
+word OFbkImage::FieldCounter() const {
+  const byte* tag = image_ + (width_ + skip_) * (height_ - 1);
+  return ((word)tag[1] << 8) | (word)tag[0];
+}
+
+/* The tag's pixel count of one colour detection channel: channels 0-3 are in bytes
+ * 8-11, channels 4-7 in bytes 4-7; 0 for anything else. */
+byte OFbkImage::ColorFrequency(OCdtChannel chan) const {
+  const byte* tag = image_ + (width_ + skip_) * (height_ - 1);
+  switch (chan) {
+    case ocdtCHANNEL0: return tag[8];
+    case ocdtCHANNEL1: return tag[9];
+    case ocdtCHANNEL2: return tag[10];
+    case ocdtCHANNEL3: return tag[11];
+    case ocdtCHANNEL4: return tag[4];
+    case ocdtCHANNEL5: return tag[5];
+    case ocdtCHANNEL6: return tag[6];
+    case ocdtCHANNEL7: return tag[7];
+    default: return 0;
+  }
+}
 
 #endif

@@ -1,13 +1,16 @@
-/* Host stand-in for <OPENR/OObject.h>: the base of every OPEN-R object. The system
- * calls Init, Start, Stop and Destroy, which call the Do* methods. C++98. */
-#ifndef KLOPFDOG_OPENR_HOST_OOBJECT_H
-#define KLOPFDOG_OPENR_HOST_OOBJECT_H
+/* klopfdog host OPEN-R: OObject, the base of every OPEN-R object. The system calls
+ * Init, Start, Stop and Destroy, which call the object's Do* methods; an object
+ * registers its services (REGISTER_ALL_ENTRY) in DoInit. */
+#ifndef KLOPFDOG_OPENR_OOBJECT_H
+#define KLOPFDOG_OPENR_OOBJECT_H
 
-#include <OID.h>
 #include <OPENR/OPENR.h>
 #include <OPENR/OPENREvent.h>
-#include <OPENR/OStatus.h>
 
+class OObjectManagerProxy;
+class OServiceManagerProxy;
+
+/* Host internals: the host runtime, which sets an object's OID. */
 namespace openr_host {
 class Runtime;
 }
@@ -28,11 +31,16 @@ class OObject {
   virtual OStatus DoDestroy(const OSystemEvent& event);
 
  protected:
-  OStatus RegisterServiceEntry(const OServiceEntry& entry, const char* name);
   OID myOID_;
+  OStatus RegisterServiceEntry(const OServiceEntry& entry, const char* name);
 
  private:
+  static OObjectManagerProxy objectManager_;
+  static OServiceManagerProxy serviceManager_;
+
+  /* Host internals. */
   friend class openr_host::Runtime;
+
   OObject(const OObject&);
   OObject& operator=(const OObject&);
 };

@@ -1,58 +1,96 @@
-/* Host stand-in for <OPENR/ObjcommEvent.h>: what a Notify and a Ready handler
- * receive. C++98. */
-#ifndef KLOPFDOG_OPENR_HOST_OBJCOMMEVENT_H
-#define KLOPFDOG_OPENR_HOST_OBJCOMMEVENT_H
+/* klopfdog host OPEN-R: the events the stub hands an object's handlers: connect (to
+ * an observer), control (to a subject), ready (an observer asserted or deasserted
+ * ready) and notify (a subject sent data). */
+#ifndef KLOPFDOG_OPENR_OBJCOMMEVENT_H
+#define KLOPFDOG_OPENR_OBJCOMMEVENT_H
 
 #include <OPENR/ObjcommTypes.h>
-#include <OPENR/RCRegion.h>
+#include <OPENR/ObjcommMessages.h>
 
-const int MAX_NUM_DATA = 13;
-
-enum ObjcommCommand { objcommCMD_ASSERT_READY = 3, objcommCMD_DEASSERT_READY = 4 };
-
-class ONotifyEvent {
- public:
-  ONotifyEvent() : index_(0), numOfData_(0), numOfNotify_(0) {
-    for (int i = 0; i < MAX_NUM_DATA; ++i) {
-      data_[i] = 0;
-      base_[i] = 0;
-    }
-  }
-  int ObsIndex() const { return index_; }
-  int NumOfData() const { return numOfData_; }
-  int NumOfNotify() const { return numOfNotify_; }
-  const void* Data(int i) const { return base_[i]; }
-  const void** Data() const { return const_cast<const void**>(base_); }
-  RCRegion* RCData(int i) const { return data_[i]; }
-
-  void SetIndex(int index) { index_ = index; }
-  void SetNumOfData(int n) { numOfData_ = n; }
-  void SetNumOfNotify(int n) { numOfNotify_ = n; }
-  void SetData(int i, RCRegion* region) {
-    data_[i] = region;
-    base_[i] = region != 0 ? region->Base() : 0;
-  }
-
+class OConnectEvent {
  private:
-  int index_;
-  int numOfData_;
-  int numOfNotify_;
-  RCRegion* data_[MAX_NUM_DATA];
-  const void* base_[MAX_NUM_DATA];
+  int obsIndex_;
+  char* subName_;
+  OConnectCmd command_;
+
+ public:
+  OConnectEvent(int index, char* name, OConnectCmd command);
+  ~OConnectEvent();
+
+  int ObsIndex() const;
+  const char* SubName() const;
+  bool IsConnect() const;
+  bool IsDisconnect() const;
 };
 
-class OReadyEvent {
- public:
-  OReadyEvent(int subjectIndex, ObjcommCommand command) : index_(subjectIndex), command_(command) {}
-  int SbjIndex() const { return index_; }
-  const ObserverID& SenderID() const { return sender_; }
-  bool IsAssert() const { return command_ == objcommCMD_ASSERT_READY; }
-  bool IsDeassert() const { return command_ == objcommCMD_DEASSERT_READY; }
-
+class OControlEvent {
  private:
-  int index_;
+  int sbjIndex_;
+  ObserverID observerID_;
+  char* subName_;
   ObjcommCommand command_;
-  ObserverID sender_;
+
+ public:
+  OControlEvent(int index, char* name, ObjcommCommand command);
+  OControlEvent(int index, ObserverID id, char* name, ObjcommCommand command);
+  ~OControlEvent();
+
+  int SbjIndex() const;
+  const char* SubName() const;
+  bool IsAddObserver() const;
+  bool IsRemoveObserver() const;
+  const ObserverID& SenderID() const;
+};
+
+/* What a subject's Ready handler receives: which subject (sbjIndex), from which
+ * observer, assert or deassert. */
+class OReadyEvent {
+ private:
+  int sbjIndex_;
+  ObserverID observerID_;
+  ObjcommCommand command_;
+
+ public:
+  OReadyEvent(int index, ObserverID id, ObjcommCommand command);
+  ~OReadyEvent();
+
+  int SbjIndex() const;
+  const ObserverID& SenderID() const;
+  bool IsAssert() const;
+  bool IsDeassert() const;
+};
+
+#include <OPENR/OSubjectInfo.h>
+
+/* What an observer's Notify handler receives: which observer (obsIndex), from which
+ * subject, and the regions sent (Data(i) is region i's base address). */
+class ONotifyEvent {
+ private:
+  int obsIndex_;
+  OSubjectInfo subjectInfo_;
+  int nData_;
+  int nNotify_;
+  RCRegion* data_[MAX_NUM_DATA];
+  /* Host internals: the base addresses Data() returns, filled by it. */
+  mutable const void* base_[MAX_NUM_DATA];
+
+ public:
+  void SetIndex(int i) { obsIndex_ = i; }
+  void SetSubjectInfo(const OSubjectInfo& s) { subjectInfo_ = s; }
+  void SetNumOfData(int n) { nData_ = n; }
+  void SetNumOfNotify(int n) { nNotify_ = n; }
+  void SetData(int index, RCRegion* r) { data_[index] = r; }
+
+  ONotifyEvent() : obsIndex_(0), subjectInfo_(), nData_(0), nNotify_(0) {}
+  ~ONotifyEvent() {}
+
+  int ObsIndex() const { return obsIndex_; }
+  const OSubjectInfo& SenderID() const { return subjectInfo_; }
+  int NumOfData() const { return nData_; }
+  int NumOfNotify() const { return nNotify_; }
+  const void* Data(int i) const;
+  const void** Data() const;
+  RCRegion* RCData(int i) const;
 };
 
 #endif

@@ -1,0 +1,156 @@
+// The SDK classes whose insides are the library's own and have nothing of the robot
+// in them: RCRegion, OSystemEvent, an observer's DataManager and MemoryMapAgent, and
+// the out-of-line Set of two command formats.
+#include <OPENR/DataManager.h>
+#include <OPENR/MemoryMapAgent.h>
+#include <OPENR/ODataFormats.h>
+#include <OPENR/OPENREvent.h>
+#include <OPENR/RCRegion.h>
+
+#include <new>
+
+// ---- RCRegion ----
+// On the host every region is ordinary memory: a region of its own (new RCRegion(size))
+// owns a heap block; one made from a region id and a base address points into memory
+// the runtime or the object allocated, which it does not free.
+
+RCRegion::RCRegion() : refCounter_(0), status_(UNDEF), memID_(0), offset_(0), size_(0), baseAddr_(0) {}
+
+RCRegion::RCRegion(size_t size)
+    : refCounter_(1),
+      status_(SELF_ALLOCATED),
+      memID_(0),
+      offset_(0),
+      size_(size),
+      baseAddr_(new char[size]) {}
+
+RCRegion::RCRegion(MemoryRegionID memID, offset_t offset, void* baseAddr, size_t size)
+    : refCounter_(1),
+      status_(REFERENCE_V20),
+      memID_(memID),
+      offset_(offset),
+      size_(size),
+      baseAddr_(static_cast<char*>(baseAddr)) {}
+
+RCRegion::~RCRegion() {
+  if (IsOwner()) delete[] baseAddr_;
+}
+
+void RCRegion::AddReference() { ++refCounter_; }
+
+void RCRegion::RemoveReference() {
+  if (--refCounter_ <= 0) delete this;
+}
+
+char* RCRegion::Base() const { return baseAddr_; }
+size_t RCRegion::Size() const { return size_; }
+MemoryRegionID RCRegion::MemID() const { return memID_; }
+offset_t RCRegion::Offset() const { return offset_; }
+RCRegion::RegionType RCRegion::GetType() const { return status_; }
+void RCRegion::SetSize(size_t size) { size_ = size; }
+bool RCRegion::IsOwner() const { return status_ == SELF_ALLOCATED; }
+
+void* RCRegion::operator new(size_t size) { return ::operator new(size); }
+void RCRegion::operator delete(void* ptr, size_t) { ::operator delete(ptr); }
+
+// ---- OSystemEvent ----
+
+OSystemEvent::OSystemEvent(OReason reason, void* param, size_t paramSize)
+    : reason_(reason), param_(param), paramSize_(paramSize) {}
+OSystemEvent::~OSystemEvent() {}
+OReason OSystemEvent::Reason() const { return reason_; }
+const void* OSystemEvent::Param() const { return param_; }
+size_t OSystemEvent::ParamSize() const { return paramSize_; }
+
+// ---- DataManager ----
+// The regions an observer holds, each with the subject that sent it.
+
+DataManager::DataManager() : dataInfo_(), iter_crrnt(dataInfo_.begin()) {}
+DataManager::~DataManager() {}
+
+void DataManager::Register(const SubjectID& subject, RCRegion* mine, RCRegion* source) {
+  dataInfo_.push_back(DataInfo(subject, mine, source));
+}
+
+void DataManager::InitUnregistration() { iter_crrnt = dataInfo_.begin(); }
+
+// The next region of subject from where the last search stopped; an empty DataInfo
+// when there is none.
+DataInfo DataManager::Unregister(const SubjectID& subject) {
+  for (; iter_crrnt != dataInfo_.end(); ++iter_crrnt) {
+    if (iter_crrnt->subject == subject) {
+      const DataInfo found = *iter_crrnt;
+      iter_crrnt = dataInfo_.erase(iter_crrnt);
+      return found;
+    }
+  }
+  return DataInfo();
+}
+
+void DataManager::Clear(const SubjectID& subject) {
+  for (list<DataInfo>::iterator i = dataInfo_.begin(); i != dataInfo_.end();) {
+    if (i->subject == subject) {
+      i = dataInfo_.erase(i);
+    } else {
+      ++i;
+    }
+  }
+  iter_crrnt = dataInfo_.begin();
+}
+
+void DataManager::ClearAll() {
+  dataInfo_.clear();
+  iter_crrnt = dataInfo_.begin();
+}
+
+SubjectID DataManager::FindSender(RCRegion* ptr) const {
+  for (list<DataInfo>::const_iterator i = dataInfo_.begin(); i != dataInfo_.end(); ++i) {
+    if (i->myRCRegion == ptr || i->srcRCRegion == ptr) return i->subject;
+  }
+  return SubjectID();
+}
+
+// ---- MemoryMapAgent ----
+// One address space on the host: a region is where it was registered.
+
+int MemoryMapAgent::numOfInstance_ = 0;
+map<MemoryRegionID, void*, less<MemoryRegionID> > MemoryMapAgent::baseAddrs_;
+
+MemoryMapAgent::MemoryMapAgent() { ++numOfInstance_; }
+
+MemoryMapAgent::~MemoryMapAgent() {
+  if (--numOfInstance_ == 0) DetachAll();
+}
+
+OStatus MemoryMapAgent::GetBaseAddress(MemoryRegionID memID, void** baseAddr) {
+  const map<MemoryRegionID, void*, less<MemoryRegionID> >::const_iterator i = baseAddrs_.find(memID);
+  if (i == baseAddrs_.end()) return oNOT_FOUND;
+  *baseAddr = i->second;
+  return oSUCCESS;
+}
+
+OStatus MemoryMapAgent::Register(MemoryRegionID memID, void* baseAddr) {
+  baseAddrs_[memID] = baseAddr;
+  return oSUCCESS;
+}
+
+OStatus MemoryMapAgent::DetachAll() {
+  baseAddrs_.clear();
+  return oSUCCESS;
+}
+
+// ---- command formats ----
+
+void OJointCommandValue::Set(slongword val, byte kp, byte ki, byte kd) {
+  value = val;
+  p = kp;
+  i = ki;
+  d = kd;
+}
+
+void ORawJointCommandValue::Set(word sig, byte kp, byte ki, byte kd) {
+  signal = sig;
+  p = kp;
+  i = ki;
+  d = kd;
+}
