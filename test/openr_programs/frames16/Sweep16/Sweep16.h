@@ -25,7 +25,7 @@ class Sweep16 : public OObject {
 
   void Ready(const OReadyEvent& event);
 
-  static const int kRegions = 4;   // more than the effector queue can hold
+  static const int kRegions = 8;   // more than the effector queue can hold
   static const int kBuffers = 20;  // 20 x 16 frames = 320 frames = 2.56 s
   static const int kFrames = 16;
 

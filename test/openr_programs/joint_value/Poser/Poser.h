@@ -27,7 +27,7 @@ class Poser : public OObject {
 
   static const int kJoints = 4;
   static const int kFrames = 16;
-  static const int kRegions = 4;
+  static const int kRegions = 8;       // more than the effector queue can hold
   static const int kRampBuffers = 4;   // 64 frames to the pose
   static const int kReadAt = 16;       // buffers sent before the first reading
   static const int kReadAgainAt = 24;  // and before the second

@@ -27,7 +27,7 @@ class EarFlick : public OObject {
   static const int kEars = 2;
   static const int kValues = 2;
   static const int kPeriod = 32;
-  static const int kRegions = 3;
+  static const int kRegions = 8;  // more than the effector queue can hold
 
  private:
   unsigned NowMs() const;

@@ -29,7 +29,7 @@ class LedShow : public OObject {
   static const int kLeds = 1 + kFaceLights;
   static const int kValues = 4;   // values a buffer holds for each LED
   static const int kPeriod = 16;  // frames (8 ms) each value lasts
-  static const int kRegions = 3;
+  static const int kRegions = 8;  // more than the effector queue can hold
 
  private:
   void Fill(OCommandVectorData* vec);

@@ -27,7 +27,7 @@ class LimpNeck : public OObject {
   void Ready(const OReadyEvent& event);
 
   static const int kFrames = 16;
-  static const int kRegions = 4;
+  static const int kRegions = 8;     // more than the effector queue can hold
   static const int kDisableAt = 12;  // buffers (128 ms each) held before the gain goes off
   static const int kEnableAt = 24;   // and before it comes back
   static const int kEndAt = 40;

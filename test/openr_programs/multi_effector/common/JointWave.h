@@ -12,7 +12,7 @@
 
 class JointWave {
  public:
-  static const int kRegions = 4;
+  static const int kRegions = 8;  // more than the effector queue can hold
   static const int kFrames = 16;
 
   JointWave(const char* locator, double centerDeg, double amplitudeDeg, int periodFrames)

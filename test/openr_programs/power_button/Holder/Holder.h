@@ -27,7 +27,7 @@ class Holder : public OObject {
   void Ready(const OReadyEvent& event);
 
   static const int kFrames = 16;
-  static const int kRegions = 4;
+  static const int kRegions = 8;  // more than the effector queue can hold
 
  private:
   OPrimitiveID tilt_;
