@@ -25,17 +25,18 @@ klopfdog_cxx98(klopfdog_openr_objects)
 
 # klopfdog's own memory stick for the emulator: this directory's Makefile, run through the
 # host SDK out of the source tree (in ${CMAKE_CURRENT_BINARY_DIR}/makefile-build), installs
-# KLOPFBDY.BIN (gzipped) and the CONF files into ${CMAKE_BINARY_DIR}/openr-stick.
+# KLOPFBDY.BIN and POWERMON.BIN (gzipped) and the CONF files into ${CMAKE_BINARY_DIR}/openr-stick.
 find_program(KLOPFDOG_GNU_MAKE NAMES gmake make REQUIRED)
 set(KLOPFDOG_OPENR_STICK ${CMAKE_BINARY_DIR}/openr-stick CACHE INTERNAL "klopfdog's own memory stick")
 file(GLOB_RECURSE stick_inputs CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/MS/*
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/*.cfg ${CMAKE_CURRENT_SOURCE_DIR}/*.ocf
+  ${CMAKE_CURRENT_SOURCE_DIR}/*Makefile ${CMAKE_CURRENT_SOURCE_DIR}/MS/*
   ${PROJECT_SOURCE_DIR}/robot/motion/*.cpp ${PROJECT_SOURCE_DIR}/robot/actions/*.cpp
   ${PROJECT_SOURCE_DIR}/robot/protocol/*.cpp ${PROJECT_SOURCE_DIR}/robot/protocol/*.hpp
   ${PROJECT_SOURCE_DIR}/robot/include/*.hpp ${PROJECT_SOURCE_DIR}/robot/openr_host/include/*.h
   ${PROJECT_SOURCE_DIR}/robot/openr_host/include/*.hpp)
-set(stick_bin ${KLOPFDOG_OPENR_STICK}/OPEN-R/MW/OBJS/KLOPFBDY.BIN)
+set(stick_bin ${KLOPFDOG_OPENR_STICK}/OPEN-R/MW/OBJS/KLOPFBDY.BIN ${KLOPFDOG_OPENR_STICK}/OPEN-R/MW/OBJS/POWERMON.BIN)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/makefile-build)
 add_custom_command(
   OUTPUT ${stick_bin}

@@ -8,6 +8,10 @@
 #                                                   # (gzipped) and OPEN-R/MW/CONF, OPEN-R/SYSTEM/CONF
 #   make -C BUILDDIR -f $PWD/Makefile ...           # the same, building in BUILDDIR
 #
+# The stick's other object, klopfdog's power monitor (POWERMON.BIN, pause button and
+# shutdown), is a component with its own SDK-style Makefile: all, install and clean recurse
+# into $(COMPONENTS), in BUILDDIR/<component> when building out of the source tree.
+#
 # The stick also needs Sony's system files (OPEN-R/SYSTEM/OBJS) from the SDK's memory-stick
 # image, which klopfdog cannot ship; the emulator brings its own system objects.
 
@@ -15,6 +19,7 @@ OPENRSDK_ROOT?=/usr/local/OPEN_R_SDK
 SRCDIR:=$(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
 KLOPFDOG?=$(SRCDIR)/../..
 INSTALLDIR?=$(SRCDIR)/MS
+COMPONENTS=PowerMonitor
 CXX=$(OPENRSDK_ROOT)/bin/mipsel-linux-g++
 STRIP=$(OPENRSDK_ROOT)/bin/mipsel-linux-strip
 MKBIN=$(OPENRSDK_ROOT)/OPEN_R/bin/mkbin
@@ -46,6 +51,18 @@ vpath %.ocf $(SRCDIR)
 .PHONY: all install clean
 
 all: KlopfBody.bin
+	$(call components,all)
+
+# A component builds where this Makefile builds: its sources found through VPATH, its headers
+# through CPATH, so an out-of-source build leaves the source tree alone.
+define components
+	for dir in $(COMPONENTS); do \
+		mkdir -p $$dir && \
+		CPATH=$(abspath $(SRCDIR))/$$dir $(MAKE) -C $$dir -f $(abspath $(SRCDIR))/$$dir/Makefile \
+			VPATH=$(abspath $(SRCDIR))/$$dir OPENRSDK_ROOT=$(abspath $(OPENRSDK_ROOT)) \
+			INSTALLDIR=$(abspath $(INSTALLDIR)) $(1) || exit 1; \
+	done
+endef
 
 %.o: %.cc
 	$(CXX) $(CXXFLAGS) -o $@ -c $<
@@ -65,6 +82,7 @@ KlopfBody.bin: $(OBJS) KlopfBody.ocf
 	$(STRIP) $@
 
 install: KlopfBody.bin
+	$(call components,install)
 	mkdir -p $(INSTALLDIR)/OPEN-R/MW/OBJS $(INSTALLDIR)/OPEN-R/MW/CONF $(INSTALLDIR)/OPEN-R/SYSTEM/CONF
 	gzip -c KlopfBody.bin > $(INSTALLDIR)/OPEN-R/MW/OBJS/KLOPFBDY.BIN
 	for f in MW/CONF/OBJECT.CFG MW/CONF/CONNECT.CFG SYSTEM/CONF/WLANCONF.TXT; do \
@@ -73,6 +91,7 @@ install: KlopfBody.bin
 	done
 
 clean:
+	$(call components,clean)
 	rm -f *.o *.d *.bin *.elf *.snap.cc
 	rm -f KlopfBodyStub.h KlopfBodyStub.cc def.h entry.h
 	rm -f $(INSTALLDIR)/OPEN-R/MW/OBJS/KLOPFBDY.BIN

@@ -16,16 +16,20 @@ stick=$scratch/MS
 "$make" -C "$scratch/build" -f "$src/robot/openr/Makefile" OPENRSDK_ROOT="$sdk" || fail "make"
 "$make" -C "$scratch/build" -f "$src/robot/openr/Makefile" OPENRSDK_ROOT="$sdk" INSTALLDIR="$stick" install ||
   fail "make install"
-for f in MW/OBJS/KLOPFBDY.BIN MW/CONF/OBJECT.CFG MW/CONF/CONNECT.CFG; do
+for f in MW/OBJS/KLOPFBDY.BIN MW/OBJS/POWERMON.BIN MW/CONF/OBJECT.CFG MW/CONF/CONNECT.CFG; do
   [ -f "$stick/OPEN-R/$f" ] || fail "make install left no OPEN-R/$f"
 done
 gzip -t "$stick/OPEN-R/MW/OBJS/KLOPFBDY.BIN" || fail "KLOPFBDY.BIN is not gzipped"
 gzip -dc "$stick/OPEN-R/MW/OBJS/KLOPFBDY.BIN" >"$scratch/KLOPFBDY.so" || fail "gunzip"
 cmp "$scratch/KLOPFBDY.so" "$scratch/build/KlopfBody.bin" || fail "KLOPFBDY.BIN is not KlopfBody.bin"
-[ -z "$(ls "$src/robot/openr" | grep -E '\.o$|^def\.h$|^entry\.h$|Stub\.')" ] ||
-  fail "the build wrote into the source tree: $(ls "$src/robot/openr" | grep -E '\.o$|^def\.h$|Stub\.' | tr '\n' ' ')"
-"$bin_check" "$scratch/KLOPFBDY.so" KlopfBody 1 2 || fail "the .bin does not load"
+for dir in "$src/robot/openr" "$src/robot/openr/PowerMonitor"; do
+  written=$(ls "$dir" | grep -E '\.o$|\.d$|\.bin$|^def\.h$|^entry\.h$|Stub\.' | tr '\n' ' ')
+  [ -z "$written" ] || fail "the build wrote into the source tree: $dir: $written"
+done
+"$bin_check" "$scratch/KLOPFBDY.so" KlopfBody 1 2 || fail "KLOPFBDY.BIN does not load"
+gzip -dc "$stick/OPEN-R/MW/OBJS/POWERMON.BIN" >"$scratch/POWERMON.so" || fail "POWERMON.BIN is not gzipped"
+"$bin_check" "$scratch/POWERMON.so" PowerMonitor 1 1 || fail "POWERMON.BIN does not load"
 # A second make has nothing to do.
-"$make" -C "$scratch/build" -f "$src/robot/openr/Makefile" OPENRSDK_ROOT="$sdk" -q ||
-  fail "a second make would rebuild"
+"$make" -C "$scratch/build" -f "$src/robot/openr/Makefile" OPENRSDK_ROOT="$sdk" -q KlopfBody.bin ||
+  fail "a second make would rebuild KlopfBody.bin"
 echo "ok: robot/openr/Makefile built and installed KLOPFBDY.BIN ($(wc -c <"$stick/OPEN-R/MW/OBJS/KLOPFBDY.BIN") bytes gzipped)"

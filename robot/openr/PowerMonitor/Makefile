@@ -13,7 +13,7 @@ CXXFLAGS   = -O2 -g -Wall -I. -I$(OPENRSDK_ROOT)/OPEN_R/include/R4000 -I$(OPENRS
 all: powerMonitor.bin
 
 PowerMonitorStub.cc PowerMonitorStub.h def.h entry.h: stub.cfg
-	$(STUBGEN) stub.cfg
+	$(STUBGEN) $<
 
 PowerMonitor.o: PowerMonitor.cc PowerMonitor.h PowerMonitorStub.h def.h entry.h
 

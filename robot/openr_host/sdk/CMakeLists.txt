@@ -17,6 +17,11 @@ klopfdog_warnings(klopfdog_stubgen2)
 
 set_target_properties(klopfdog_openr_host PROPERTIES OUTPUT_NAME OPENR LIBRARY_OUTPUT_DIRECTORY ${sdk}/OPEN_R/lib
                                                      POSITION_INDEPENDENT_CODE ON)
+# An SDK function declared but not defined fails here, not when an object is loaded. (The
+# sanitizers' runtime comes with the executable, so their builds cannot ask this.)
+if(NOT KLOPFDOG_SANITIZE)
+  target_link_options(klopfdog_openr_host PRIVATE -Wl,--no-undefined)
+endif()
 
 set(executable OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 set(KLOPFDOG_SDK_CXX ${CMAKE_CXX_COMPILER})
