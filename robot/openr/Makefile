@@ -85,10 +85,13 @@ install: KlopfBody.bin
 	$(call components,install)
 	mkdir -p $(INSTALLDIR)/OPEN-R/MW/OBJS $(INSTALLDIR)/OPEN-R/MW/CONF $(INSTALLDIR)/OPEN-R/SYSTEM/CONF
 	gzip -c KlopfBody.bin > $(INSTALLDIR)/OPEN-R/MW/OBJS/KLOPFBDY.BIN
-	for f in MW/CONF/OBJECT.CFG MW/CONF/CONNECT.CFG SYSTEM/CONF/WLANCONF.TXT; do \
+	for f in MW/CONF/OBJECT.CFG MW/CONF/CONNECT.CFG; do \
 		cmp -s $(SRCDIR)/MS/OPEN-R/$$f $(INSTALLDIR)/OPEN-R/$$f || \
 		cp $(SRCDIR)/MS/OPEN-R/$$f $(INSTALLDIR)/OPEN-R/$$f || exit 1; \
 	done
+	# the example network settings, only onto a stick that has none (yours stay)
+	[ -f $(INSTALLDIR)/OPEN-R/SYSTEM/CONF/WLANCONF.TXT ] || \
+		cp $(SRCDIR)/MS/OPEN-R/SYSTEM/CONF/WLANCONF.TXT $(INSTALLDIR)/OPEN-R/SYSTEM/CONF/
 
 clean:
 	$(call components,clean)
