@@ -1,10 +1,11 @@
 // The SDK classes whose insides are the library's own and have nothing of the robot
-// in them: RCRegion, OSystemEvent, an observer's DataManager and MemoryMapAgent, and
-// the out-of-line Set of two command formats.
+// in them: RCRegion, OSystemEvent, OTime, an observer's DataManager and MemoryMapAgent,
+// and the out-of-line Set of two command formats.
 #include <OPENR/DataManager.h>
 #include <OPENR/MemoryMapAgent.h>
 #include <OPENR/ODataFormats.h>
 #include <OPENR/OPENREvent.h>
+#include <OPENR/OTime.h>
 #include <OPENR/RCRegion.h>
 
 #include <new>
@@ -61,6 +62,59 @@ OSystemEvent::~OSystemEvent() {}
 OReason OSystemEvent::Reason() const { return reason_; }
 const void* OSystemEvent::Param() const { return param_; }
 size_t OSystemEvent::ParamSize() const { return paramSize_; }
+
+// ---- OTime ----
+// A UTC clock (seconds since 1970) and the time difference in hours, -12..+12 (the
+// Level 2 reference's range for OPENR::SetTime), or otimeTIME_DIF_UNDEF. The local
+// time is the clock plus the difference; with no difference it is the clock.
+
+namespace {
+bool valid_time_dif(sbyte timeDif) {
+  return timeDif == otimeTIME_DIF_UNDEF || (timeDif >= -12 && timeDif <= 12);
+}
+time_t hours(sbyte timeDif) {
+  return timeDif == otimeTIME_DIF_UNDEF ? 0 : static_cast<time_t>(timeDif) * 3600;
+}
+}  // namespace
+
+OTime::OTime() : clock_(0), timeDif_(otimeTIME_DIF_UNDEF) {}
+OTime::OTime(time_t clock, sbyte timeDif)
+    : clock_(clock), timeDif_(valid_time_dif(timeDif) ? timeDif : otimeTIME_DIF_UNDEF) {}
+OTime::OTime(const OTime& time) : clock_(time.clock_), timeDif_(time.timeDif_) {}
+OTime& OTime::operator=(const OTime& time) {
+  clock_ = time.clock_;
+  timeDif_ = time.timeDif_;
+  return *this;
+}
+
+bool OTime::operator<(const OTime& rhs) const { return clock_ < rhs.clock_; }
+bool OTime::operator<=(const OTime& rhs) const { return clock_ <= rhs.clock_; }
+bool OTime::operator>(const OTime& rhs) const { return clock_ > rhs.clock_; }
+bool OTime::operator>=(const OTime& rhs) const { return clock_ >= rhs.clock_; }
+bool OTime::operator==(const OTime& rhs) const { return clock_ == rhs.clock_; }
+
+OStatus OTime::Set(time_t clock, sbyte timeDif) {
+  if (!valid_time_dif(timeDif)) return oINVALID_ARG;
+  clock_ = clock;
+  timeDif_ = timeDif;
+  return oSUCCESS;
+}
+OStatus OTime::SetClock(time_t clock) {
+  clock_ = clock;
+  return oSUCCESS;
+}
+OStatus OTime::SetLocalTime(time_t localTime) {
+  clock_ = localTime - hours(timeDif_);
+  return oSUCCESS;
+}
+OStatus OTime::SetTimeDif(sbyte timeDif) {
+  if (!valid_time_dif(timeDif)) return oINVALID_ARG;
+  timeDif_ = timeDif;
+  return oSUCCESS;
+}
+time_t OTime::GetClock() const { return clock_; }
+time_t OTime::GetLocalTime() const { return clock_ + hours(timeDif_); }
+sbyte OTime::GetTimeDif() const { return timeDif_; }
 
 // ---- DataManager ----
 // The regions an observer holds, each with the subject that sent it.
