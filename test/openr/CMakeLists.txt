@@ -36,3 +36,23 @@ add_test(NAME openr.makefile_klopfbody
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/makefile_build.sh ${KLOPFDOG_GNU_MAKE} ${KLOPFDOG_OPENR_SDK}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/makefile_klopfbody $<TARGET_FILE:openr_bin_check>)
 set_tests_properties(openr.sdk_tools openr.makefile_klopfbody PROPERTIES LABELS openr TIMEOUT 300)
+
+# The memory-stick loader, with two small objects built as the host SDK's mkbin builds a .bin.
+find_package(ZLIB REQUIRED)  # the test gzips objects as Sony's install does
+foreach(role subject observer)
+  add_library(openr_fake_${role} MODULE stick/fake_object.cc)
+  target_include_directories(openr_fake_${role} PRIVATE ${PROJECT_SOURCE_DIR}/robot/openr_host/include
+                                                        ${PROJECT_SOURCE_DIR}/robot/openr_host/include/R4000)
+  target_link_libraries(openr_fake_${role} PRIVATE klopfdog_openr_host)
+  target_link_options(openr_fake_${role} PRIVATE -Wl,--wrap=fopen -Wl,--wrap=open)
+  set_target_properties(openr_fake_${role} PROPERTIES PREFIX "" SUFFIX ".bin")
+endforeach()
+target_compile_definitions(openr_fake_subject PRIVATE FAKE_ROLE=1)
+target_compile_definitions(openr_fake_observer PRIVATE FAKE_ROLE=2)
+klopfdog_gtest(test_openr_memory_stick
+  SOURCES test_memory_stick.cpp
+  LIBS klopfdog_openr_host ZLIB::ZLIB
+  LABELS openr)
+target_compile_definitions(test_openr_memory_stick PRIVATE
+  FAKE_SUBJECT_BIN="$<TARGET_FILE:openr_fake_subject>" FAKE_OBSERVER_BIN="$<TARGET_FILE:openr_fake_observer>")
+add_dependencies(test_openr_memory_stick openr_fake_subject openr_fake_observer)
