@@ -1,13 +1,14 @@
 /* klopfdog host OPEN-R: OFbkImage, one band of one camera layer. The last row of a
  * band is the frame's tag, not pixels: its first two bytes are the field counter,
- * bytes 4..11 how many pixels each colour detection channel found. */
+ * bytes 4..11 the colour detection channels' frequencies (ColorFrequency). */
 #ifndef KLOPFDOG_OPENR_OFBKIMAGE_H
 #define KLOPFDOG_OPENR_OFBKIMAGE_H
 
 #include <OPENR/ODataFormats.h>
 
+/* The bands: Y (Y_LL), Cr, Cb; CDT for layer C; Y_LH, Y_HL, Y_HH in a high-pass layer. */
 typedef longword OFbkImageBand;
-const OFbkImageBand ofbkimageBAND_Y = 0; /* Y, the low-pass band of the high-pass bands */
+const OFbkImageBand ofbkimageBAND_Y = 0;
 const OFbkImageBand ofbkimageBAND_Cr = 1;
 const OFbkImageBand ofbkimageBAND_Cb = 2;
 const OFbkImageBand ofbkimageBAND_CDT = 3;

@@ -98,8 +98,9 @@ const sbyte opsoTIME_DIF_NOT_NOTIFY = 0x7E;
 const byte opsoVOLUME_NOTIFY_EVERY_CHANGE = 0xFF;
 const byte opsoVOLUME_NOT_NOTIFY = 0xFE;
 
-/* The power status. remainingCapacity is in percent, temperature in units of 0.1 K,
- * voltage in mV, current in mA (negative while discharging). */
+/* The power status (Level 2 reference): remainingCapacity in percent, temperature (the
+ * battery's) in units of 0.1 K, fullyChargedCapacity in mAh, voltage in mV, current in
+ * mA, timeDif the hours from UTC, volume 0..3. */
 struct OPowerStatus {
   longword robotStatus;
   word batteryStatus;
