@@ -291,7 +291,7 @@ void KlopfBody::NotifyImage(const ONotifyEvent& event) {
   CameraLayer layer;
   layer.frame_number = info->frameNumber;
   layer.width = y.Width();
-  layer.height = y.Height();
+  layer.height = y.Height() - 1; /* the last row is the tag (FieldCounter), not pixels */
   layer.row_stride = y.Width() + y.Skip();
   layer.y = y.Pointer();
   layer.cr = cr.Pointer();
@@ -307,7 +307,8 @@ void KlopfBody::watch_power() {
   if (OPENR::GetPowerStatus(&status) != oSUCCESS) return;
   const bool paused = (status.robotStatus & orsbPAUSE) != 0;
   const int percent = status.remainingCapacity;
-  const double celsius = status.temperature / 100.0;
+  /* OPowerStatus.temperature is in units of 0.1 K (Level2 Reference Guide, GetPowerStatus). */
+  const double celsius = status.temperature / 10.0 - 273.15;
   const bool low =
       percent < limits_.battery_low_percent || (status.robotStatus & orsbBATTERY_CAPACITY_LOW) != 0;
   const bool critical = percent < limits_.battery_critical_percent;
@@ -457,9 +458,10 @@ void KlopfBody::begin_power_up(actions::Block reason) {
 void KlopfBody::enable_gain_group(int group) {
   for (int j = kGroupFirst[group]; j < kGroupEnd[group]; ++j) {
     if (joint_ids_[j] == oprimitiveID_UNDEF) continue;
-    /* The gain values first, so the servo engages with them. */
-    OPENR::SetJointGain(joint_ids_[j], kGains[j].p, kGains[j].i, kGains[j].d, kPShift, kIShift, kDShift);
+    /* Enable first: SetJointGain on a disabled gain sets nothing (oGAIN_DISABLED), and an
+     * enabled gain reaches the servo only through SetJointGain (Level2 Reference Guide). */
     OPENR::EnableJointGain(joint_ids_[j]);
+    OPENR::SetJointGain(joint_ids_[j], kGains[j].p, kGains[j].i, kGains[j].d, kPShift, kIShift, kDShift);
   }
 }
 

@@ -343,7 +343,8 @@ int AntLink::append_session_frames(int at) {
     welcome.camera_fps = camera_fps_;
     welcome.camera_scale = camera_scale_;
     welcome.camera_width = ers7::kCameraWidth / camera_scale_;
-    welcome.camera_height = ers7::kCameraHeight / camera_scale_;
+    /* The layer's last row is its tag, not pixels: the image has one row fewer. */
+    welcome.camera_height = (ers7::kCameraHeight - 1) / camera_scale_;
     welcome.watchdog_ms = kWatchdogMs;
     at = append(at, kWelcome, encode_welcome(welcome, send_buffer_ + at + kHeaderBytes));
     welcome_pending_ = false;

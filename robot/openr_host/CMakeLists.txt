@@ -5,7 +5,8 @@
 # The runtime is a shared library: the host SDK's OPEN_R/lib/libOPENR.so (sdk/), which the
 # emulator links and every object's .bin (mkbin) links against, so one runtime serves both.
 add_library(klopfdog_openr_host SHARED src/objcomm.cpp src/runtime.cpp src/ant.cpp src/ant_socket.cpp src/ms_files.cpp
-                                       src/sdk_classes.cpp)
+                                       src/sdk_classes.cpp src/cycle.cpp src/openr_api.cpp src/camera.cpp
+                                       src/robot_design.cpp src/recorders.cpp)
 target_include_directories(klopfdog_openr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/include/R4000
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/include/MCOOP

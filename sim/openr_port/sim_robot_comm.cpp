@@ -29,6 +29,7 @@ std::int32_t channel_value(const SensorFrame& s, SensorChannel channel) {
     case SensorChannel::kBackMiddleTouch: return touch(TouchSensor::kBackMiddle);
     case SensorChannel::kBackRearTouch: return touch(TouchSensor::kBackRear);
     case SensorChannel::kChin: return touch(TouchSensor::kChin) > 0 ? 1 : 0;
+    case SensorChannel::kWirelessSwitch: return 0;  // oswitchOFF
     case SensorChannel::kHeadNearIr: return micro(s.head_near_ir_mm / 1000.0);
     case SensorChannel::kHeadFarIr: return micro(s.head_far_ir_mm / 1000.0);
     case SensorChannel::kPawLeftFront:
@@ -50,6 +51,8 @@ SimRobotComm::SimRobotComm(DogWorld& world, SimRobotCommConfig config)
   if (config_.camera) {
     camera_ = std::make_unique<CameraRenderer>();
     ycrcb_.create(camera_->size(), CV_8UC3);
+    ycrcb_m_.create(camera_->size() / 2, CV_8UC3);
+    ycrcb_l_.create(camera_->size() / 4, CV_8UC3);
     scene_.boxes.reserve(64);
   }
   next_camera_time_s_ = world.time_s();
@@ -57,28 +60,27 @@ SimRobotComm::SimRobotComm(DogWorld& world, SimRobotCommConfig config)
 
 SimRobotComm::~SimRobotComm() = default;
 
-void SimRobotComm::update(const OCommandVectorData* commands, const openr_host::PowerState& power,
-                          OSensorFrameVectorData& sensors) {
-  for (int k = 0; k < ers7::kFramesPerUpdate; ++k) {
-    // The world has no torque-free joint: an unpowered joint keeps the last target
-    // it had. (Chasing its own sagging angle would feed the sag forward.)
-    if (commands != nullptr) {
-      for (int c = 0; c < static_cast<int>(commands->vectorInfo.numData); ++c) {
-        const openr_host::PrimitiveInfo* info = openr_host::primitive_info(commands->GetInfo(c)->primitiveID);
-        if (info == nullptr || info->kind != PrimitiveKind::kJoint || !power.joint_driven(info->index))
-          continue;
-        const auto* values = reinterpret_cast<const OJointCommandValue2*>(commands->GetData(c)->value);
-        targets_[static_cast<std::size_t>(info->index)] = values[k].value / 1e6;
-      }
+void SimRobotComm::play_frame(const openr_host::EffectorFrame& frame, const openr_host::PowerState& power,
+                              OSensorFrameVectorData& sensors, int sample) {
+  for (int j = 0; j < ers7::kJointCount; ++j) {
+    const auto at = static_cast<std::size_t>(j);
+    const bool limp = power.joint_limp(j);
+    if (limp != limp_[at]) {
+      world_->set_joint_limp(j, limp);
+      limp_[at] = limp;
     }
-    world_->set_joint_targets(targets_);
-    world_->step_frame();
-    write_sample(sensors, k);
-    ++frames_;
+    // A driven joint takes the frame's target; an undriven one keeps the last target it
+    // had (chasing its own sagging angle would feed the sag forward).
+    if (frame.joint_commanded[at] && power.joint_driven(j)) targets_[at] = frame.joint_urad[at] / 1e6;
   }
+  effector_ = frame;
+  world_->set_joint_targets(targets_);
+  world_->step_frame();
+  write_sample(sensors, sample);
+  ++frames_;
 }
 
-void SimRobotComm::write_sample(OSensorFrameVectorData& sensors, int frame) const {
+void SimRobotComm::write_sample(OSensorFrameVectorData& sensors, int sample) const {
   const SensorFrame& s = world_->sensors();
   for (int i = 0; i < static_cast<int>(sensors.vectorInfo.numData); ++i) {
     const openr_host::PrimitiveInfo* info = openr_host::primitive_info(sensors.GetInfo(i)->primitiveID);
@@ -86,10 +88,23 @@ void SimRobotComm::write_sample(OSensorFrameVectorData& sensors, int frame) cons
     OSensorFrameData* data = sensors.GetData(i);
     if (info->kind == PrimitiveKind::kJoint) {
       auto* joint = reinterpret_cast<OJointValue*>(data->frame);
-      joint[frame].value = micro(s.joint_angles_rad[static_cast<std::size_t>(info->index)]);
-      joint[frame].refValue = micro(targets_[static_cast<std::size_t>(info->index)]);
-    } else {
-      data->frame[frame].value = channel_value(s, static_cast<SensorChannel>(info->index));
+      const auto at = static_cast<std::size_t>(info->index);
+      joint[sample].value = micro(s.joint_angles_rad[at]);
+      joint[sample].refValue = micro(targets_[at]);
+      joint[sample].signal = 1;  // a live potentiometer (its AD count is not modelled)
+      joint[sample].refSignal = 1;
+      joint[sample].pwmDuty = limp_[at] ? 0 : 1;
+    } else if (info->kind == PrimitiveKind::kSensor) {
+      const auto channel = static_cast<SensorChannel>(info->index);
+      OSensorValue& value = data->frame[sample];
+      value.value = channel_value(s, channel);
+      // Touch sensors: the signal is the same AD value (Model Information 3.2.3); the
+      // others' AD counts are not modelled, only that they read.
+      value.signal = static_cast<word>(
+          channel == SensorChannel::kHeadTouch || channel == SensorChannel::kBackFrontTouch ||
+                  channel == SensorChannel::kBackMiddleTouch || channel == SensorChannel::kBackRearTouch
+              ? value.value
+              : 1);
     }
   }
 }
@@ -113,26 +128,38 @@ void SimRobotComm::fill_scene() {
   }
 }
 
-// Layer H: for each image row, a Y row, a Cr row and a Cb row (OFbkImage's layout).
-bool SimRobotComm::capture(OFbkImageVectorData& image) {
+// One layer: each pixel row holds the layer's bands side by side (Y, Cr, Cb; layer H
+// then its three high-pass Y bands, flat at 128, offset binary); the last row is the tag,
+// which the runtime writes.
+void SimRobotComm::fill_layer(OFbkImageVectorData& image, int layer, const cv::Mat& ycrcb) {
+  OFbkImageInfo* info = image.GetInfo(layer);
+  byte* data = image.GetData(layer);
+  const int width = static_cast<int>(info->width), height = static_cast<int>(info->height);
+  const int bands = info->type == odataFBK_YCrCb_HPF ? 6 : 3;
+  for (int row = 0; row + 1 < height && row < ycrcb.rows; ++row) {
+    const std::uint8_t* pixel = ycrcb.ptr<std::uint8_t>(row);
+    byte* y = data + static_cast<std::ptrdiff_t>(bands * row) * width;
+    for (int x = 0; x < width && x < ycrcb.cols; ++x) {
+      y[x] = pixel[3 * x];
+      y[width + x] = pixel[3 * x + 1];
+      y[2 * width + x] = pixel[3 * x + 2];
+    }
+    if (bands == 6) std::memset(y + 3 * width, 128, static_cast<std::size_t>(3 * width));
+  }
+}
+
+bool SimRobotComm::capture(OFbkImageVectorData& image, std::uint16_t) {
   const double now = world_->time_s();
   if (!camera_ || now + 1e-9 < next_camera_time_s_) return false;
   while (next_camera_time_s_ <= now + 1e-9) next_camera_time_s_ += 1.0 / config_.camera_fps;
   fill_scene();
   cv::cvtColor(camera_->render(scene_), ycrcb_, cv::COLOR_BGR2YCrCb);
   ++renders_;
-  OFbkImageInfo* info = image.GetInfo(ofbkimageLAYER_H);
-  byte* data = image.GetData(ofbkimageLAYER_H);
-  const int width = static_cast<int>(info->width), height = static_cast<int>(info->height);
-  for (int row = 0; row < height && row < ycrcb_.rows; ++row) {
-    const std::uint8_t* pixel = ycrcb_.ptr<std::uint8_t>(row);
-    byte* y = data + static_cast<std::ptrdiff_t>(3 * row) * width;
-    for (int x = 0; x < width && x < ycrcb_.cols; ++x) {
-      y[x] = pixel[3 * x];
-      y[width + x] = pixel[3 * x + 1];
-      y[2 * width + x] = pixel[3 * x + 2];
-    }
-  }
+  cv::resize(ycrcb_, ycrcb_m_, ycrcb_m_.size(), 0, 0, cv::INTER_AREA);
+  cv::resize(ycrcb_m_, ycrcb_l_, ycrcb_l_.size(), 0, 0, cv::INTER_AREA);
+  fill_layer(image, ofbkimageLAYER_H, ycrcb_);
+  fill_layer(image, ofbkimageLAYER_M, ycrcb_m_);
+  fill_layer(image, ofbkimageLAYER_L, ycrcb_l_);
   return true;
 }
 

@@ -120,6 +120,7 @@ struct DogWorld::Impl {
 
   JointAngles target{};
   JointAngles previous_target{};
+  std::array<bool, ers7::kJointCount> limp{};  // torque-free: no motor force at all
   int step_in_frame = 0;
   bool contacts_enabled = true;
   std::array<bool, ers7::kLegCount> paw_touching{};
@@ -255,6 +256,7 @@ void DogWorld::Impl::rotate_and_lift(double nose_up_pitch) {
 void DogWorld::Impl::drive_servos() {
   const double progress = static_cast<double>(step_in_frame + 1) / steps_per_frame;
   for (int j = 0; j < ers7::kJointCount; ++j) {
+    if (limp[static_cast<std::size_t>(j)]) continue;
     const double rate = (target[j] - previous_target[j]) / kFrameS;  // feed-forward of the motion
     const double goal = previous_target[j] + progress * (target[j] - previous_target[j]);
     const double error = goal - dJointGetHingeAngle(dog.joints[j]);
@@ -397,6 +399,16 @@ void DogWorld::set_joint_targets(const double targets[ers7::kJointCount]) {
   std::copy(targets, targets + ers7::kJointCount, copy.begin());
   set_joint_targets(copy);
 }
+
+void DogWorld::set_joint_limp(int joint, bool limp) {
+  Impl& w = *impl_;
+  const auto at = static_cast<std::size_t>(joint);
+  w.limp[at] = limp;
+  dJointSetHingeParam(w.dog.joints[at], dParamVel, 0.0);
+  dJointSetHingeParam(w.dog.joints[at], dParamFMax, limp ? 0.0 : w.dog.servos[at].max_torque_nm);
+}
+
+bool DogWorld::joint_limp(int joint) const { return impl_->limp[static_cast<std::size_t>(joint)]; }
 
 void DogWorld::step_frame() {
   Impl& w = *impl_;

@@ -76,7 +76,7 @@ TEST(Ers7Link, TheBackendDrivesTheDogAndSeesTheBallAtTheDefaultCameraSetting) {
     d.world.trainer().show_ball_in_front(0.4, 0.0, 0.2);
   });  // held up to the nose
   ers7_link::Ers7BodyConfig config = pc_config(dog.port(), key);
-  config.camera_fps = 8;  // the defaults: 8 fps of the 104 x 80 layer
+  config.camera_fps = 8;  // the defaults: 8 fps of layer H halved, its 159 pixel rows (the 160th is the tag)
   Pc pc(config);
   auto& [body, controller] = pc;
   const long bytes_before = dog.with([](test::EmulatedDog& d) { return d.body->transport().bytes_sent(); });
@@ -88,11 +88,11 @@ TEST(Ers7Link, TheBackendDrivesTheDogAndSeesTheBallAtTheDefaultCameraSetting) {
   const auto health = body.link_health();
   EXPECT_EQ(health.state, ers7_link::LinkState::kUp);
   EXPECT_EQ(health.camera_width, 104);
-  EXPECT_EQ(health.camera_height, 80);
+  EXPECT_EQ(health.camera_height, 79);
   EXPECT_GE(controller.frames, 80) << "a frame every 32 ms";
   EXPECT_GE(health.camera_images, 18) << "about 8 images a second";
   EXPECT_GE(health.balls_seen, health.camera_images - 2)
-      << "the detector finds the ball in the 104 x 80 images";
+      << "the detector finds the ball in the 104 x 79 images";
   EXPECT_TRUE(controller.last.ball.seen);
   hal::StimulusDeriver deriver{hal::Calibration{}};
   EXPECT_EQ(deriver.derive(controller.last)[static_cast<std::size_t>(hal::Stimulus::kBall)], 1.0)

@@ -56,3 +56,23 @@ klopfdog_gtest(test_openr_memory_stick
 target_compile_definitions(test_openr_memory_stick PRIVATE
   FAKE_SUBJECT_BIN="$<TARGET_FILE:openr_fake_subject>" FAKE_OBSERVER_BIN="$<TARGET_FILE:openr_fake_observer>")
 add_dependencies(test_openr_memory_stick openr_fake_subject openr_fake_observer)
+
+# The robot's semantics on the host (docs: robot/openr_host/src/cycle.cpp, openr_api.cpp,
+# camera.cpp), with a probe object whose stub the host stubgen2 writes.
+set(PROBE_STUB_DIR ${CMAKE_CURRENT_BINARY_DIR}/probe_stub)
+file(MAKE_DIRECTORY ${PROBE_STUB_DIR})
+add_custom_command(
+  OUTPUT ${PROBE_STUB_DIR}/ProbeStub.cc ${PROBE_STUB_DIR}/ProbeStub.h ${PROBE_STUB_DIR}/def.h ${PROBE_STUB_DIR}/entry.h
+  COMMAND klopfdog_stubgen2 ${CMAKE_CURRENT_SOURCE_DIR}/probe/stub.cfg
+  WORKING_DIRECTORY ${PROBE_STUB_DIR}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/probe/stub.cfg klopfdog_stubgen2
+  COMMENT "stubgen2 test/openr/probe/stub.cfg"
+  VERBATIM)
+add_library(openr_probe STATIC probe/Probe.cc ${PROBE_STUB_DIR}/ProbeStub.cc)
+target_include_directories(openr_probe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/probe ${PROBE_STUB_DIR})
+target_link_libraries(openr_probe PUBLIC klopfdog_openr_host)
+klopfdog_cxx98(openr_probe)
+klopfdog_gtest(test_openr_semantics
+  SOURCES test_robot_semantics.cpp
+  LIBS openr_probe klopfdog_sim_openr_port
+  LABELS openr)

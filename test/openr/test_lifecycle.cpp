@@ -96,8 +96,9 @@ TEST(OpenrStartUp, MotorPowerThenJointGainsInOrderWhileHoldingTheFoundPose) {
     const long enable = first_index(runtime, CallKind::kEnableJointGain, joint);
     ASSERT_GE(set, 0) << ers7::kJointNames[joint];
     ASSERT_GE(enable, 0) << ers7::kJointNames[joint];
-    EXPECT_LT(power_on, set) << "motor power before the gains of " << ers7::kJointNames[joint];
-    EXPECT_LT(set, enable) << "gain values before enabling " << ers7::kJointNames[joint];
+    EXPECT_LT(power_on, enable) << "motor power before the gains of " << ers7::kJointNames[joint];
+    // SetJointGain on a disabled gain sets nothing (Level2 Reference Guide): enable first.
+    EXPECT_LT(enable, set) << "enabling before the gain values of " << ers7::kJointNames[joint];
     EXPECT_LT(first_buffer, enable) << "a holding command is queued before " << ers7::kJointNames[joint]
                                     << " engages";
     EXPECT_GT(enable, previous_enable) << ers7::kJointNames[joint] << " out of order";

@@ -35,7 +35,7 @@ TEST(OpenrHealth, BatteryAndTemperatureReachTheLinksHealthReport) {
   dog.run_s(0.5);
   openr::HealthReport health = dog.body->link().latest_health();
   EXPECT_EQ(health.battery_percent, 42);
-  EXPECT_NEAR(health.temperature_c, 47.5, 0.01);
+  EXPECT_NEAR(health.temperature_c, 47.5, 0.05);  // OPowerStatus carries 0.1 K
   EXPECT_FALSE(health.battery_low);
   EXPECT_FALSE(health.over_temperature);
 
@@ -157,7 +157,7 @@ TEST(OpenrFall, AFallIsDetectedAndTheMotorsHalt) {
   EXPECT_EQ(dog.body->state(), openr::kFallen);
   EXPECT_TRUE(dog.body->link().latest_health().fallen);
   for (int j = 0; j < ers7::kJointCount; ++j)
-    EXPECT_FALSE(dog.runtime.power().gain[static_cast<std::size_t>(j)]);
+    EXPECT_FALSE(dog.runtime.power().gain[static_cast<std::size_t>(j)].enabled);
   drain_events(dog.body->link());
   dog.command(actions::kStand);
   dog.run_s(0.1);

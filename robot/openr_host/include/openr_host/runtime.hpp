@@ -16,6 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include <OPENR/OPower.h>
+
 #include "openr_host/object_type.hpp"
 #include "openr_host/virtual_robot_comm.hpp"
 
@@ -49,6 +51,8 @@ struct RuntimeConfig {
 };
 
 struct Impl;  // the runtime's insides (src/internal.hpp)
+class JointLog;
+class SpeakerWav;
 
 class Runtime {
  public:
@@ -71,8 +75,10 @@ class Runtime {
     destroy();
   }
 
-  // One 32 ms cycle: sockets, the effector plays a buffer, the sensor frame (and a
-  // camera layer when due) goes to ready observers, the effector asks for more.
+  // One 32 ms cycle: sockets, then four 8 ms frames (each effector connection plays
+  // the next frame of its buffer, the speaker 8 ms of sound; a finished buffer's Ready),
+  // then the sensor vector of those four frames (and a camera image when due) to ready
+  // observers, then the power observers (src/cycle.cpp).
   void cycle();
   // Completes what the network can; waits up to timeout_ms for it.
   void poll_network(int timeout_ms);
@@ -81,6 +87,7 @@ class Runtime {
   const std::vector<Call>& calls() const { return calls_; }
   const PowerState& power() const { return power_; }
   std::int64_t cycles() const { return cycle_; }
+  std::int64_t frames() const;  // 8 ms frames played
   long sensor_frames_withheld() const { return sensor_withheld_; }  // no AssertReady: nothing sent
   long effector_underruns() const { return effector_underruns_; }   // nothing queued to play
   int bound_port(int robot_port) const;  // where an endpoint that asked for robot_port listens; -1 if none
@@ -89,6 +96,12 @@ class Runtime {
   void set_temperature_c(double celsius) { temperature_c_ = celsius; }
   void press_pause_button();  // toggles the pause, as the ERS-7's chest button does
   bool paused() const { return paused_; }
+  // OPENR::Shutdown was called: the emulator ends the run (stop, destroy) cleanly.
+  bool shutdown_requested() const;
+  OPowerStatus power_status() const;  // as OPENR::GetPowerStatus reports it
+  // Observability: what each 8 ms frame's joints are, and what the speaker plays.
+  void set_joint_log(JointLog* log) { joint_log_ = log; }
+  void set_speaker_wav(SpeakerWav* wav) { speaker_wav_ = wav; }
 
   static Runtime* current();
 
@@ -96,12 +109,17 @@ class Runtime {
   Impl& impl() { return *impl_; }
   void record(CallKind kind, int joint = -1);
   void set_motor_power(bool on);
-  void set_gain(int joint, bool on);
+  PowerState& power_state() { return power_; }
+  OVirtualRobotComm& robot() { return *robot_; }
   int battery_percent() const { return battery_percent_; }
   double temperature_c() const { return temperature_c_; }
   bool log_to_stderr() const { return config_.log_to_stderr; }
 
  private:
+  void play_speaker_frame();
+  void record_joints(OSensorFrameVectorData& sensors, int sample);
+  void watch_power();
+
   RuntimeConfig config_;
   OVirtualRobotComm* robot_;
   std::unique_ptr<Impl> impl_;
@@ -113,6 +131,8 @@ class Runtime {
   int battery_percent_ = 100;
   double temperature_c_ = 35.0;
   bool paused_ = false;
+  JointLog* joint_log_ = nullptr;
+  SpeakerWav* speaker_wav_ = nullptr;
 };
 
 }  // namespace openr_host

@@ -136,6 +136,10 @@ class DogWorld {
   // them over the frame.
   void set_joint_targets(const JointAngles& targets);
   void set_joint_targets(const double targets[ers7::kJointCount]);
+  // A limp joint's motor has no force (a servo whose gain is disabled): the joint
+  // swings freely within its stops. Off again, the servo drives it to its target.
+  void set_joint_limp(int joint, bool limp);
+  bool joint_limp(int joint) const;
   // Advances one 8 ms frame (several physics steps) and refreshes sensors().
   void step_frame();
 

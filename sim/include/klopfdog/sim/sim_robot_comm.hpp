@@ -1,8 +1,12 @@
-// The simulated ERS-7 as OPEN-R's OVirtualRobotComm: the ODE dog takes the objects'
-// joint commands (micro-radians, four 8 ms frames per 32 ms buffer) and delivers
-// sensor frames of four samples, and the OSMesa nose camera delivers YCrCb layers.
+// The simulated ERS-7 as OPEN-R's OVirtualRobotComm: the ODE dog plays one 8 ms frame
+// of joint targets (micro-radians) at a time and reports the sample that results; a
+// limp joint (its gain disabled) has no motor torque. The ears and LEDs are kinematic:
+// kept for the views, nothing in the physics. The OSMesa nose camera fills layers H,
+// M and L (YCrCb; H's high-pass bands flat) and leaves layer C's CDT empty.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -23,9 +27,13 @@ class SimRobotComm final : public openr_host::OVirtualRobotComm {
   explicit SimRobotComm(DogWorld& world, SimRobotCommConfig config = {});
   ~SimRobotComm() override;
 
-  void update(const OCommandVectorData* commands, const openr_host::PowerState& power,
-              OSensorFrameVectorData& sensors) override;
-  bool capture(OFbkImageVectorData& image) override;
+  void play_frame(const openr_host::EffectorFrame& frame, const openr_host::PowerState& power,
+                  OSensorFrameVectorData& sensors, int sample) override;
+  void write_sample(OSensorFrameVectorData& sensors, int sample) const override;
+  bool capture(OFbkImageVectorData& image, std::uint16_t field_counter) override;
+
+  // The ears and LEDs as last played, for the views.
+  const openr_host::EffectorFrame& effector() const { return effector_; }
 
   // What the servos were last told (radians): for tests.
   const JointAngles& targets() const { return targets_; }
@@ -33,14 +41,16 @@ class SimRobotComm final : public openr_host::OVirtualRobotComm {
   int renders() const { return renders_; }
 
  private:
-  void write_sample(OSensorFrameVectorData& sensors, int frame) const;
   void fill_scene();
+  void fill_layer(OFbkImageVectorData& image, int layer, const cv::Mat& ycrcb);
 
   DogWorld* world_;
   SimRobotCommConfig config_;
   std::unique_ptr<CameraRenderer> camera_;
   CameraScene scene_;
-  cv::Mat ycrcb_;
+  cv::Mat ycrcb_, ycrcb_m_, ycrcb_l_;
+  openr_host::EffectorFrame effector_{};
+  std::array<bool, ers7::kJointCount> limp_{};
   JointAngles targets_{};
   double next_camera_time_s_ = 0.0;
   long frames_ = 0;
