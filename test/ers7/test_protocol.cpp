@@ -288,8 +288,10 @@ TEST(KeyAndConfigText, ParseOrRefuse) {
   EXPECT_EQ(config.camera_fps, 5);
   EXPECT_EQ(config.camera_scale, 2);
   EXPECT_FALSE(openr::parse_link_config("camera_scale = 3\n", &config, error, sizeof error));
-  EXPECT_STREQ(error, "line 1: expected key, camera_fps, camera_scale, nonce_seed or report_motion = a valid value");
-  EXPECT_TRUE(openr::parse_link_config("nonce_seed = 00ff10\nreport_motion = 1\n", &config, error, sizeof error));
+  EXPECT_STREQ(error,
+               "line 1: expected key, camera_fps, camera_scale, nonce_seed or report_motion = a valid value");
+  EXPECT_TRUE(
+      openr::parse_link_config("nonce_seed = 00ff10\nreport_motion = 1\n", &config, error, sizeof error));
   EXPECT_EQ(config.nonce_seed[0], 0x00);
   EXPECT_EQ(config.nonce_seed[1], 0xff);
   EXPECT_EQ(config.nonce_seed[2], 0x10);
