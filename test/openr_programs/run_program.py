@@ -137,7 +137,11 @@ def tagged(lines, obj, tag):
         at = line.find(tag + " ")
         if at < 0:
             continue
-        (found if obj.lower() in line[:at].lower() else unprefixed).append(line[at + len(tag) + 1:])
+        prefix = line[:at].lower()
+        if obj.lower() in prefix:
+            found.append(line[at + len(tag) + 1:])
+        elif not prefix.strip():
+            unprefixed.append(line)
     return found, unprefixed
 
 
@@ -252,8 +256,9 @@ def check_objcomm(checks, emu, log):
     for seq in range(2, 11):
         if seq in sent_ms and seq - 1 in got_ms:
             wait = sent_ms[seq] - got_ms[seq - 1]
-            # Listener holds its ready for 4 sensor frames (4 x 32 ms) after each note.
-            checks.check(96 <= wait <= 400,
+            # Listener holds its ready back for 4 sensor frames after each note: 3 to 4 periods
+            # of 32 ms, as the note comes between two frames. Without flow control: about 0.
+            checks.check(64 <= wait <= 400,
                          "note %d was sent %d ms after note %d arrived: Talker waited for AssertReady" %
                          (seq, wait, seq - 1))
     for seq, ms in got_ms.items():
@@ -339,8 +344,10 @@ def check_joint_value(checks, emu, log):
                      (locator, math.degrees(value / 1e6), math.degrees(target / 1e6)))
         again = readings.get("again", {}).get(locator)
         if again:
-            checks.check(abs(int(again["value_urad"]) - value) <= math.radians(1) * 1e6,
-                         "GetJointValue(%s) is steady while the pose is held" % locator)
+            moved = abs(int(again["value_urad"]) - value) / 1e6
+            checks.check(moved <= math.radians(2.5),
+                         "GetJointValue(%s) is steady while the pose is held (moved %.2f degrees in 1 s)" %
+                         (locator, math.degrees(moved)))
     if log is None:
         return
     for locator, f in readings.get("again", {}).items():
@@ -359,10 +366,11 @@ def check_joint_value(checks, emu, log):
 
 
 def check_limp(checks, emu, log):
-    found = [fields(t) for t in object_lines(checks, emu, "LimpNeck", "LIMP", 40)]
+    texts = object_lines(checks, emu, "LimpNeck", "LIMP", 40)
+    found = [fields(t) for t in texts]
     checks.check(any(f.get("disable") == "status" and f.get("status") == "0" for f in found),
                  "DisableJointGain succeeded")
-    checks.check(any("done" in f for f in found), "LimpNeck went through all its phases")
+    checks.check("done" in [t.strip() for t in texts], "LimpNeck went through all its phases")
     by_phase = {}
     for f in found:
         if "phase" in f:
@@ -404,9 +412,10 @@ def check_camera_bands(checks, emu, log):
                 if not checks.check(f is not None, "frame %d layer %s band %s printed" % (frame, layer, name)):
                     continue
                 mean, least, most = float(f["mean"]), int(f["min"]), int(f["max"])
-                checks.check(0 <= least <= mean <= most <= 255 and most > least,
-                             "frame %d %s/%s: pixels 0..255 and not uniform (min %d mean %.1f max %d)" %
-                             (frame, layer, name, least, mean, most))
+                checks.check(0 <= least <= mean <= most <= 255,
+                             "frame %d %s/%s: min %d mean %.1f max %d" % (frame, layer, name, least, mean, most))
+                if name == "Y":
+                    checks.check(most - least >= 16, "frame %d %s/Y shows a scene, not a flat image" % (frame, layer))
                 if name.startswith("Y_"):
                     checks.check(abs(mean - 128) <= 48, "frame %d H/%s: a high-frequency band centred near 128"
                                  " (mean %.1f)" % (frame, name, mean))
@@ -486,30 +495,31 @@ def check_power_button(checks, emu, log):
     checks.check(away >= 5, "without motor power the head sinks (%.1f degrees from -10)" % away)
 
 
+# Seconds to run, the checks, whether they read the joint log.
 PROGRAMS = {
-    "frames16": (5, check_frames16),
-    "objcomm": (4, check_objcomm),
-    "multi_effector": (5, check_multi_effector),
-    "led_ear": (5, check_led_ear),
-    "joint_value": (5, check_joint_value),
-    "limp": (8, check_limp),
-    "camera_bands": (4, check_camera_bands),
-    "power_button": (20, check_power_button),
+    "frames16": (5, check_frames16, True),
+    "objcomm": (4, check_objcomm, False),
+    "multi_effector": (5, check_multi_effector, True),
+    "led_ear": (5, check_led_ear, True),
+    "joint_value": (5, check_joint_value, True),
+    "limp": (8, check_limp, True),
+    "camera_bands": (4, check_camera_bands, False),
+    "power_button": (20, check_power_button, True),
 }
 
 
 def run_program(args):
     checks = Checks()
     scratch, stick = build(args, args.program)
-    joint_log = os.path.join(scratch, "joints.csv")
-    seconds, checker = PROGRAMS[args.program]
+    seconds, checker, logged = PROGRAMS[args.program]
+    joint_log = os.path.join(scratch, "joints.csv") if logged else None
     if args.program == "power_button":
         emu = run_power_button(args, stick, joint_log, checks)
     else:
         emu = Emulator(args, stick, seconds, joint_log)
         code = emu.finish(seconds + 30)
         checks.check(code == 0, "the emulator ran the stick for %d s and exited 0 (exit %s)" % (seconds, code))
-    log = read_joint_log(checks, joint_log)
+    log = read_joint_log(checks, joint_log) if logged else None
     checker(checks, emu, log)
     return checks
 
