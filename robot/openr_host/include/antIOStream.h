@@ -6,6 +6,11 @@
 #define _ANTIOSTREAM_H_DEFINED_
 
 #include <iostream>
+/* Sony's gcc 3.3 brought <stdio.h> and <stdlib.h> along with its C++ library headers,
+ * and programs written for the SDK call printf or malloc relying on that (the SDK's
+ * W3AIBO sample does); today's library does not, so they are included here. */
+#include <stdio.h>
+#include <stdlib.h>
 #define OSTREAM std::ostream
 #define COUT std::cout
 #define CIN std::cin
