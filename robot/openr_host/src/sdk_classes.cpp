@@ -1,13 +1,17 @@
 // The SDK classes whose insides are the library's own and have nothing of the robot
-// in them: RCRegion, OSystemEvent, OTime, an observer's DataManager and MemoryMapAgent,
-// and the out-of-line Set of two command formats.
+// in them: RCRegion, OShmPtrBase, OSystemEvent, the connect and control events, OTime,
+// an observer's DataManager and MemoryMapAgent, the out-of-line Set of two command
+// formats, and how a subject or observer id prints.
 #include <OPENR/DataManager.h>
 #include <OPENR/MemoryMapAgent.h>
 #include <OPENR/ODataFormats.h>
 #include <OPENR/OPENREvent.h>
+#include <OPENR/OShmPtrBase.h>
+#include <OPENR/OSubject.h>
 #include <OPENR/OTime.h>
 #include <OPENR/RCRegion.h>
 
+#include <cstring>
 #include <new>
 
 // ---- RCRegion ----
@@ -54,6 +58,43 @@ bool RCRegion::IsOwner() const { return status_ == SELF_ALLOCATED; }
 void* RCRegion::operator new(size_t size) { return ::operator new(size); }
 void RCRegion::operator delete(void* ptr, size_t) { ::operator delete(ptr); }
 
+// ---- OShmPtrBase ----
+// Holds one reference on its region while it points at one.
+
+OShmPtrBase::OShmPtrBase() : pointee_(0) {}
+OShmPtrBase::OShmPtrBase(const OShmPtrBase& rhs) : pointee_(rhs.pointee_) {
+  if (pointee_ != 0) pointee_->AddReference();
+}
+OShmPtrBase::OShmPtrBase(RCRegion* p) : pointee_(p) {
+  if (pointee_ != 0) pointee_->AddReference();
+}
+OShmPtrBase::~OShmPtrBase() { Deallocate(); }
+
+void OShmPtrBase::Deallocate() {
+  if (pointee_ != 0) pointee_->RemoveReference();
+  pointee_ = 0;
+}
+
+const OShmPtrBase& OShmPtrBase::operator=(const OShmPtrBase& rhs) {
+  if (rhs.pointee_ != 0) rhs.pointee_->AddReference();
+  Deallocate();
+  pointee_ = rhs.pointee_;
+  return *this;
+}
+
+void OShmPtrBase::init() { pointee_ = 0; }
+
+void memcpy(void* s1, const OShmPtrBase& s2, size_t size) {
+  if (s2.BaseAddress() != 0) std::memcpy(s1, s2.BaseAddress(), size);
+}
+
+// A subject sends what an OShmPtrBase points at as it sends the region itself.
+OStatus OSubject::SetData(const OObserverInfo& info, const OShmPtrBase& p) {
+  return SetData(info, p.RCRPtr());
+}
+OStatus OSubject::SetData(const ObserverID& id, const OShmPtrBase& p) { return SetData(id, p.RCRPtr()); }
+OStatus OSubject::SetData(const OShmPtrBase& p) { return SetData(p.RCRPtr()); }
+
 // ---- OSystemEvent ----
 
 OSystemEvent::OSystemEvent(OReason reason, void* param, size_t paramSize)
@@ -62,6 +103,42 @@ OSystemEvent::~OSystemEvent() {}
 OReason OSystemEvent::Reason() const { return reason_; }
 const void* OSystemEvent::Param() const { return param_; }
 size_t OSystemEvent::ParamSize() const { return paramSize_; }
+
+// ---- the connect and control events ----
+// The service name is the caller's; the events do not own it.
+
+OConnectEvent::OConnectEvent(int index, char* name, OConnectCmd command)
+    : obsIndex_(index), subName_(name), command_(command) {}
+OConnectEvent::~OConnectEvent() {}
+int OConnectEvent::ObsIndex() const { return obsIndex_; }
+const char* OConnectEvent::SubName() const { return subName_; }
+bool OConnectEvent::IsConnect() const { return command_ == oconnectcmdCONNECT; }
+bool OConnectEvent::IsDisconnect() const {
+  return command_ == oconnectcmdDISCONNECT || command_ == oconnectcmdDISCONNECTALL;
+}
+
+OControlEvent::OControlEvent(int index, char* name, ObjcommCommand command)
+    : sbjIndex_(index), observerID_(), subName_(name), command_(command) {}
+OControlEvent::OControlEvent(int index, ObserverID id, char* name, ObjcommCommand command)
+    : sbjIndex_(index), observerID_(id), subName_(name), command_(command) {}
+OControlEvent::~OControlEvent() {}
+int OControlEvent::SbjIndex() const { return sbjIndex_; }
+const char* OControlEvent::SubName() const { return subName_; }
+bool OControlEvent::IsAddObserver() const {
+  return command_ == objcommCMD_ADDOBSERVER || command_ == objcommCMD_ADDOBSERVER_SELF ||
+         command_ == objcommCMD_ADDOBSERVER_V22;
+}
+bool OControlEvent::IsRemoveObserver() const {
+  return command_ == objcommCMD_REMOVEOBSERVER || command_ == objcommCMD_REMOVEOBSERVER_SELF ||
+         command_ == objcommCMD_REMOVEOBSERVER_V22;
+}
+const ObserverID& OControlEvent::SenderID() const { return observerID_; }
+
+// ---- a subject or observer id on a stream: "(<OID>, <selector>)" ----
+
+ostream& operator<<(ostream& os, const ObserverID& id) {
+  return os << "(" << id.oid.GetAddress() << ", " << id.selector << ")";
+}
 
 // ---- OTime ----
 // A UTC clock (seconds since 1970) and the time difference in hours, -12..+12 (the
