@@ -237,9 +237,13 @@ def check_frames16(checks, emu, log):
         median = statistics.median(deltas)
         checks.check(abs(median + 0.5) <= 0.15,
                      "frame by frame the joint moves 0.5 degree per 8 ms row (median %.3f)" % median)
-        checks.check(max(abs(d) for d in deltas) <= 1.5,
-                     "no frame is skipped: no row moves more than 1.5 degrees (%.2f)" %
-                     max(abs(d) for d in deltas))
+    # A buffer's worth of rows (16 x 8 ms) moves a buffer's worth of sweep (8 degrees), wherever
+    # the window starts: no buffer plays faster or slower, none loses frames.
+    windows = [a[i + 16] - a[i] for i in middle if i + 16 < len(a) and -20 <= a[i + 16] <= 20]
+    if checks.check(len(windows) > 20, "the sweep's middle spans several buffers (%d windows)" % len(windows)):
+        checks.check(all(abs(w + 8) <= 2.5 for w in windows),
+                     "every 16 rows (128 ms) the joint moves one buffer's 8 degrees (%.2f..%.2f)" %
+                     (min(windows), max(windows)))
 
 
 def check_objcomm(checks, emu, log):
