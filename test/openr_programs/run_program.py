@@ -444,7 +444,8 @@ def check_camera_bands(checks, emu, log):
 
 
 def run_power_button(args, stick, joint_log, checks):
-    emu = Emulator(args, stick, 20, joint_log, ["--trainer-stdin"])
+    seconds = PROGRAMS["power_button"][0]
+    emu = Emulator(args, stick, seconds, joint_log, ["--trainer-stdin"])
     if not checks.check(emu.wait_for(r"HOLD buffer 8 ", 20), "Holder runs"):
         emu.finish(5)
         return emu
@@ -456,11 +457,12 @@ def run_power_button(args, stick, joint_log, checks):
     time.sleep(2.6)
     emu.send(PAUSE_RELEASE)
     released_at = time.monotonic() - emu.started
-    code = emu.finish(12)
+    # Without a shutdown the run ends at --seconds, the joint log written either way.
+    code = emu.finish(seconds + 20 - released_at)
     checks.check(code == 0, "the emulator ended normally (exit %s)" % code)
-    checks.check(emu.ended - released_at <= 5,
-                 "OPENR::Shutdown ended the run (%.1f s after the long press; --seconds 20)" %
-                 (emu.ended - released_at))
+    checks.check(emu.ended - released_at <= 4,
+                 "OPENR::Shutdown ended the run (%.1f s after the long press; --seconds %d)" %
+                 (emu.ended - released_at, seconds))
     return emu
 
 
@@ -508,7 +510,7 @@ PROGRAMS = {
     "joint_value": (5, check_joint_value, True),
     "limp": (8, check_limp, True),
     "camera_bands": (4, check_camera_bands, False),
-    "power_button": (20, check_power_button, True),
+    "power_button": (12, check_power_button, True),
 }
 
 
