@@ -74,5 +74,5 @@ target_link_libraries(openr_probe PUBLIC klopfdog_openr_host)
 klopfdog_cxx98(openr_probe)
 klopfdog_gtest(test_openr_semantics
   SOURCES test_robot_semantics.cpp
-  LIBS openr_probe klopfdog_sim_openr_port
+  LIBS openr_probe klopfdog_sim_openr_port klopfdog_sim_body
   LABELS openr)

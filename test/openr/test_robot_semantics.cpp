@@ -23,6 +23,7 @@
 
 #include "klopfdog/sim/dog_world.hpp"
 #include "klopfdog/sim/sim_robot_comm.hpp"
+#include "klopfdog/sim/views.hpp"
 #include "openr_host/recorders.hpp"
 #include "openr_host/runtime.hpp"
 
@@ -436,6 +437,31 @@ TEST(OpenrSemantics, ADisabledGainLetsTheSimulatedJointGoLimp) {
   const double limp = run(true);
   EXPECT_LT(held, 0.02) << "an enabled joint holds where it was";
   EXPECT_GT(limp, 0.1) << "the head falls on a limp neck";
+}
+
+}  // namespace
+
+namespace {
+
+// The third-person view draws a lit LED: the rear back light, red, seen from behind the dog.
+TEST(OpenrSemantics, TheThirdPersonViewShowsLitLeds) {
+  sim::DogWorld world(sim::DogWorldConfig{});
+  sim::CameraRenderer outside(cv::Size{416, 320});
+  auto red_pixels = [&](const sim::DogLights& lights) {
+    const cv::Mat& image = outside.render(sim::third_person_scene(world, lights));
+    int count = 0;
+    for (int y = 0; y < image.rows; ++y) {
+      for (int x = 0; x < image.cols; ++x) {
+        const cv::Vec3b bgr = image.at<cv::Vec3b>(y, x);
+        if (bgr[2] > 180 && bgr[1] < 90 && bgr[0] < 90) ++count;
+      }
+    }
+    return count;
+  };
+  sim::DogLights lights;
+  EXPECT_EQ(red_pixels(lights), 0);
+  lights.intensity[24] = 255;  // PRM:/ly-LED3:ly, the rear back light (colour)
+  EXPECT_GT(red_pixels(lights), 3);
 }
 
 }  // namespace
