@@ -9,10 +9,12 @@
 
 #include <cstdio>
 
+// First: it orders the system's socket headers and the SDK's (their IPPROTO_ names).
+#include "wall_dog.hpp"
+
 #include "../openr/emulated_dog.hpp"
 #include "../support/allocation_counter.hpp"
 #include "robot_client.hpp"
-#include "wall_dog.hpp"
 
 using namespace klopfdog;
 
