@@ -1,5 +1,6 @@
 #include "KlopfBody.h"
 
+#include <MCOOP.h>
 #include <OPENR/OFbkImage.h>
 #include <OPENR/OPENRAPI.h>
 #include <OPENR/OSyslog.h>
@@ -96,7 +97,11 @@ KlopfBody::KlopfBody()
       underruns_(0),
       health_dirty_(true),
       link_(&mailbox_),
-      ant_link_(mailbox_) {
+      ant_link_(mailbox_),
+      started_us_(0),
+      reported_action_(actions::kActionCount),
+      reported_walking_(false),
+      reported_state_(kSafetyStateCount) {
   for (int i = 0; i < numOfSubject; ++i) subject[i] = 0;
   for (int i = 0; i < numOfObserver; ++i) observer[i] = 0;
   for (int i = 0; i < kCommandRegions; ++i) regions_[i] = 0;
@@ -129,6 +134,8 @@ OStatus KlopfBody::DoStart(const OSystemEvent&) {
   entries.receive = Extra_Entry[entryReceiveCont];
   entries.send = Extra_Entry[entrySendCont];
   entries.close = Extra_Entry[entryCloseCont];
+  ant_link_.set_clock(&clock_);
+  started_us_ = clock_.now_us();
   if (!ant_link_.start(myOID_, entries, kLinkPort, link_config_))
     OSYSLOG1((osyslogWARNING, "klopfdog: no link to the PC"));
   return oSUCCESS;
@@ -141,6 +148,7 @@ OStatus KlopfBody::DoStop(const OSystemEvent&) {
   motor_power_ = false;
   executor_.set_block(actions::kNotRunning);
   ant_link_.stop();
+  print_link_figures();
   DISABLE_ALL_SUBJECT;
   DEASSERT_READY_TO_ALL_OBSERVER;
   return oSUCCESS;
@@ -278,6 +286,7 @@ void KlopfBody::NotifySensor(const ONotifyEvent& event) {
   observer[event.ObsIndex()]->AssertReady();
   /* At start-up, and after a Ready we could not answer, the effector is still waiting. */
   if (subject[sbjJoint]->IsReady()) send_commands();
+  report_motion();
 }
 
 void KlopfBody::NotifyImage(const ONotifyEvent& event) {
@@ -516,6 +525,7 @@ void KlopfBody::send_commands() {
   subject[sbjJoint]->SetData(region);
   subject[sbjJoint]->NotifyObservers();
   ++command_buffers_;
+  report_motion();
 }
 
 void KlopfBody::next_targets(double targets[ers7::kJointCount]) {
@@ -572,3 +582,63 @@ void KlopfBody::ListenCont(ANTENVMSG msg) { ant_link_.on_listen(msg); }
 void KlopfBody::ReceiveCont(ANTENVMSG msg) { ant_link_.on_receive(msg); }
 void KlopfBody::SendCont(ANTENVMSG msg) { ant_link_.on_send(msg); }
 void KlopfBody::CloseCont(ANTENVMSG msg) { ant_link_.on_close(msg); }
+
+/* ---- the console ---- */
+
+uint32_t SystemLinkClock::now_us() const {
+  SystemTime time;
+  GetSystemTime(&time);
+  return static_cast<uint32_t>(time.seconds * 1000000u + time.useconds);
+}
+
+/* "motion t_us=... action=... walking=... state=..." whenever one of them changed
+ * (KLOPFDOG.CFG's report_motion): a test times the watchdog by it. */
+void KlopfBody::report_motion() {
+  if (!link_config_.report_motion) return;
+  const actions::Action action = executor_.current();
+  const bool walking = executor_.motion().walking();
+  if (action == reported_action_ && walking == reported_walking_ && state_ == reported_state_) return;
+  reported_action_ = action;
+  reported_walking_ = walking;
+  reported_state_ = state_;
+  SystemTime now;
+  GetSystemTime(&now);
+  /* Seconds, then the microseconds in six digits: the time in us without 64-bit arithmetic. */
+  OSYSPRINT(("motion t_us=%lu%06lu action=%s walking=%d state=%s\n", static_cast<unsigned long>(now.seconds),
+             static_cast<unsigned long>(now.useconds), actions::action_name(action), walking ? 1 : 0,
+             safety_state_name(state_)));
+}
+
+namespace {
+/* A quantile of the round trips (ms), from the link's 0.1 ms histogram. */
+double round_trip_quantile(const RoundTripStats& s, double q) {
+  long seen = 0;
+  for (int i = 0; i < RoundTripStats::kBuckets; ++i) {
+    seen += s.histogram[i];
+    if (seen > 0 && seen >= q * static_cast<double>(s.count))
+      return (i + 0.5) * static_cast<int>(RoundTripStats::kBucketUs) / 1000.0;
+  }
+  return 0.0;
+}
+}  // namespace
+
+/* At DoStop: the link's counts and the sensor-frame-to-command round trips. */
+void KlopfBody::print_link_figures() const {
+  const double seconds = (clock_.now_us() - started_us_) / 1.0e6;
+  const double per_s = seconds > 1.0e-3 ? 1.0 / seconds : 0.0;
+  const AntLink& link = ant_link_;
+  OSYSPRINT(
+      ("link: sessions %ld, bytes sent %ld (%.0f B/s, %.2f Mbit/s), camera images %ld, rejected: "
+       "malformed %ld, crc %ld, unauthenticated %ld, replayed %ld, invalid %ld\n",
+       link.sessions(), link.bytes_sent(), link.bytes_sent() * per_s, link.bytes_sent() * 8e-6 * per_s,
+       link.camera_images_sent(), link.rejected(kRejectMalformed), link.rejected(kRejectCrc),
+       link.rejected(kRejectUnauthenticated), link.rejected(kRejectReplayed), link.rejected(kRejectInvalid)));
+  const RoundTripStats& r = link.round_trips();
+  if (r.count > 0) {
+    OSYSPRINT(
+        ("sensor frame to action command round trip: %ld commands, min %.2f ms, median %.2f ms, p99 %.2f "
+         "ms, max %.2f ms\n",
+         r.count, r.min_us / 1000.0, round_trip_quantile(r, 0.5), round_trip_quantile(r, 0.99),
+         r.max_us / 1000.0));
+  }
+}

@@ -53,6 +53,16 @@ const Port kLinkPort = 59100;
 }  // namespace openr
 }  // namespace klopfdog
 
+namespace klopfdog {
+namespace openr {
+/* The round trips' clock: the system's time (MCOOP's GetSystemTime), on the dog as on the host. */
+class SystemLinkClock : public LinkClock {
+ public:
+  virtual uint32_t now_us() const;
+};
+}  // namespace openr
+}  // namespace klopfdog
+
 class KlopfBody : public OObject {
  public:
   KlopfBody();
@@ -110,6 +120,8 @@ class KlopfBody : public OObject {
   void publish();
   void publish_health();
   klopfdog::openr::HealthReport health() const;
+  void report_motion();
+  void print_link_figures() const;
 
   OPrimitiveID joint_ids_[klopfdog::ers7::kJointCount];
   OPrimitiveID sensor_ids_[klopfdog::openr::kBodySensorCount];
@@ -154,6 +166,12 @@ class KlopfBody : public OObject {
   klopfdog::openr::LinkMailbox mailbox_;
   klopfdog::openr::LinkPort* link_;
   klopfdog::openr::AntLink ant_link_;
+  klopfdog::openr::SystemLinkClock clock_;
+  uint32_t started_us_; /* DoStart, on clock_ */
+  /* What the last "motion" line said (link config report_motion). */
+  klopfdog::actions::Action reported_action_;
+  bool reported_walking_;
+  klopfdog::openr::SafetyState reported_state_;
 };
 
 #endif

@@ -1,11 +1,14 @@
-// klopfdog ers7-emulator: the on-robot OPEN-R objects on the host stand-in with the
-// simulated dog behind OVirtualRobotComm, paced to the wall clock (one 32 ms cycle
-// per 32 ms, as a robot runs), listening on loopback as a robot would on Wi-Fi, speaking
-// the authenticated wire protocol (docs/protocol.md). --trainer-stdin lets a test (or a
-// person) act as the trainer's hands: one command a line on standard input.
-#include <KlopfBody.h>
-#include <KlopfBodyStub.h>
-
+// klopfdog ers7-emulator: a memory stick's OPEN-R objects on the host runtime with the
+// simulated dog behind OVirtualRobotComm, paced to the wall clock (one 32 ms cycle per
+// 32 ms, as a robot runs), listening on loopback as a robot would on Wi-Fi. Without
+// --memory-stick it runs klopfdog's own stick (robot/openr/Makefile through the host SDK,
+// built into the build tree), whose KlopfBody speaks the authenticated wire protocol
+// (docs/protocol.md). --trainer-stdin lets a test (or a person) act as the trainer's
+// hands: one command a line on standard input.
+//
+// The objects are loaded from their .BIN files, so the emulator cannot call into them:
+// the link's settings reach KlopfBody as a KLOPFDOG.CFG laid over the stick's
+// (/MS/OPEN-R/MW/CONF/KLOPFDOG.CFG), and KlopfBody prints its own figures.
 #include <poll.h>
 #include <unistd.h>
 
@@ -17,6 +20,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -25,39 +29,61 @@
 #include "cli.hpp"
 #include "klopfdog/robot/motion.hpp"
 #include "klopfdog/sim/sim_robot_comm.hpp"
+#include "openr_host/memory_stick.hpp"
+#include "openr_host/recorders.hpp"
 #include "openr_host/runtime.hpp"
+#include "wire.hpp"
 
 namespace {
 
 using namespace klopfdog;
 using Clock = std::chrono::steady_clock;
 
+constexpr int kKlopfdogPort = 59100;  // where klopfdog's KlopfBody listens for the PC
+constexpr const char* kLinkConfigPath = "/MS/OPEN-R/MW/CONF/KLOPFDOG.CFG";
+
 const char* kUsage =
-    "usage: klopfdog ers7-emulator [--seconds S] [--port P] [--lie] [--no-camera] [--ball AHEAD_M]\n"
-    "                              [--key-file F] [--camera-fps N] [--camera-scale 1|2|4] [--trainer-stdin]\n"
-    "  Runs klopfdog's on-robot objects against the simulated ERS-7 in real time and listens\n"
-    "  on 127.0.0.1:P (default 59100, 0 = any free port) for the PC's link (docs/protocol.md).\n"
-    "  --key-file is the link's pre-shared key (hex, as the PC's); without one every PC is refused.\n"
-    "  --camera-fps/--camera-scale are the robot's ceiling for the camera stream (default 8, 2).\n"
+    "usage: klopfdog ers7-emulator [--memory-stick DIR] [--seconds S] [--port P] [--lie] [--no-camera]\n"
+    "                              [--ball AHEAD_M] [--key-file F] [--camera-fps N] [--camera-scale 1|2|4]\n"
+    "                              [--trainer-stdin] [--report-motion]\n"
+    "  Runs a memory stick's OPEN-R objects against the simulated ERS-7 in real time: the objects\n"
+    "  DIR/OPEN-R/MW/CONF/OBJECT.CFG lists (.BIN files made by the host SDK's mkbin, gzipped or\n"
+    "  not), wired as its CONNECT.CFG says; files the objects open under /MS/ are read from DIR.\n"
+    "  A bad stick is refused before anything runs, naming the file and line. Without\n"
+    "  --memory-stick: klopfdog's own stick, built with the emulator (" KLOPFDOG_OPENR_STICK
+    ").\n"
+    "  The objects' OSYSPRINT/OSYSLOG lines go to standard output, each begun with [ObjectName].\n"
+    "  --port P moves every endpoint an object listens on to 127.0.0.1:P (0 = any free port);\n"
+    "  without it they listen where they ask (klopfdog's on 59100, for the PC's link).\n"
+    "  --key-file is the link's pre-shared key (hex, as the PC's); without one (here or in the\n"
+    "  stick's KLOPFDOG.CFG) every PC is refused. --camera-fps/--camera-scale are the robot's\n"
+    "  ceiling for the camera stream (default 8, 2). These and a random nonce seed go to the\n"
+    "  objects as /MS/OPEN-R/MW/CONF/KLOPFDOG.CFG: the stick's own, with these lines added.\n"
     "  --trainer-stdin reads the trainer's hands from standard input, one a line: press SENSOR,\n"
-    "  release SENSOR (head, back_front, back_middle, back_rear, chin), hand_at_chest, hand_away,\n"
-    "  ball AHEAD_M, hide_ball. --seconds 0 (the default) runs until interrupted (SIGINT, SIGTERM);\n"
-    "  at the end it prints how late each 32 ms cycle started (median, p99, worst), the link's\n"
-    "  counts and the sensor-frame-to-command round trips. --lie starts the dog lying down.\n"
-    "  --report-motion prints a line whenever the dog's action, walking or safety state changes,\n"
-    "  stamped with the monotonic clock (us), for tests that time the watchdog.\n";
+    "  release SENSOR (head, back_front, back_middle, back_rear, chin, pause: the chest's pause\n"
+    "  button), hand_at_chest, hand_away, ball AHEAD_M, hide_ball. --seconds 0 (the default) runs until interrupted (SIGINT, SIGTERM)\n"
+    "  or until an object calls OPENR::Shutdown; at the end klopfdog's object prints the link's\n"
+    "  counts and the sensor-frame-to-command round trips, and the emulator how late each 32 ms\n"
+    "  cycle started (median, p99, worst). --lie starts the dog lying down.\n"
+    "  --report-motion (KLOPFDOG.CFG's report_motion = 1) has klopfdog's object print a line\n"
+    "  whenever the dog's action, walking or safety state changes, stamped with the monotonic\n"
+    "  clock (us), for tests that time the watchdog.\n"
+    "  --joint-log FILE.csv writes the dog's joint angles (radians), a row per 8 ms frame, a column\n"
+    "  per joint named by its OPEN-R locator; --speaker-wav FILE.wav what the objects play on the\n"
+    "  speaker (16 kHz, 16 bit, mono). Both appear when the run ends.\n";
 
 struct Options {
+  std::string memory_stick = KLOPFDOG_OPENR_STICK;
   double seconds = 0.0;
-  int port = static_cast<int>(openr::kLinkPort);
+  int port = -1;  // -1: where the objects ask
   bool lie = false;
   bool camera = true;
   double ball_ahead_m = 0.0;
   std::string key_file;
-  int camera_fps = 8;
-  int camera_scale = 2;
+  std::string camera_fps, camera_scale;  // "" : the stick's (or the default)
   bool trainer_stdin = false;
   bool report_motion = false;
+  std::string joint_log, speaker_wav;  // "": none
 };
 
 volatile std::sig_atomic_t stop_requested = 0;
@@ -65,24 +91,32 @@ void request_stop(int) { stop_requested = 1; }
 
 Options parse(cli::Arguments& args) {
   Options o;
+  o.memory_stick = args.option("memory-stick", o.memory_stick);
   o.seconds = std::stod(args.option("seconds", "0"));
-  o.port = std::stoi(args.option("port", std::to_string(o.port)));
+  o.port = std::stoi(args.option("port", "-1"));
   o.lie = args.flag("lie");
   o.camera = !args.flag("no-camera");
   o.ball_ahead_m = std::stod(args.option("ball", "0"));
   o.key_file = args.option("key-file", "");
-  o.camera_fps = std::stoi(args.option("camera-fps", "8"));
-  o.camera_scale = std::stoi(args.option("camera-scale", "2"));
+  o.camera_fps = args.option("camera-fps", "");
+  o.camera_scale = args.option("camera-scale", "");
   o.trainer_stdin = args.flag("trainer-stdin");
   o.report_motion = args.flag("report-motion");
-  if (o.camera_fps < 0 || o.camera_fps > ers7::kCameraFps)
-    throw cli::UsageError("--camera-fps must be 0..30");
-  if (o.camera_scale != 1 && o.camera_scale != 2 && o.camera_scale != 4) {
-    throw cli::UsageError("--camera-scale must be 1, 2 or 4");
+  o.joint_log = args.option("joint-log", "");
+  o.speaker_wav = args.option("speaker-wav", "");
+  if (!o.camera_fps.empty()) {
+    const int fps = std::stoi(o.camera_fps);
+    if (fps < 0 || fps > ers7::kCameraFps) throw cli::UsageError("--camera-fps must be 0..30");
+    o.camera_fps = std::to_string(fps);
+  }
+  if (!o.camera_scale.empty()) {
+    const int scale = std::stoi(o.camera_scale);
+    if (scale != 1 && scale != 2 && scale != 4) throw cli::UsageError("--camera-scale must be 1, 2 or 4");
+    o.camera_scale = std::to_string(scale);
   }
   if (!args.positional().empty()) throw cli::UsageError("unexpected arguments");
   if (!(o.seconds >= 0 && o.seconds <= 86400)) throw cli::UsageError("--seconds must be from 0 to 86400");
-  if (o.port < 0 || o.port > 65535) throw cli::UsageError("--port must be 0..65535");
+  if (o.port < -1 || o.port > 65535) throw cli::UsageError("--port must be 0..65535");
   return o;
 }
 
@@ -92,37 +126,77 @@ double percentile(std::vector<double> values, double q) {
   return values[static_cast<std::size_t>(std::min<double>(values.size() - 1, std::floor(q * values.size())))];
 }
 
-// The robot's link settings, as its KLOPFDOG.CFG would give them, plus a seed for the
-// nonce pool: the simulated sensors are deterministic, a real dog's are not.
-openr::LinkConfig link_config(const Options& o) {
-  openr::LinkConfig config = openr::default_link_config();
-  config.camera_fps = o.camera_fps;
-  config.camera_scale = o.camera_scale;
-  if (!o.key_file.empty()) {
-    std::ifstream file(o.key_file);
-    const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-    config.key_size = protocol::parse_key_text(text.c_str(), config.key);
-    if (!file || config.key_size == 0)
-      throw cli::UsageError("--key-file " + o.key_file + " holds no key (hex)");
+std::string hex(const std::uint8_t* bytes, std::size_t n) {
+  static const char* const kDigits = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out += kDigits[bytes[i] >> 4];
+    out += kDigits[bytes[i] & 15];
   }
-  std::random_device device;
-  for (auto& byte : config.nonce_seed) byte = static_cast<std::uint8_t>(device());
-  return config;
+  return out;
 }
 
-class SteadyClock final : public openr::LinkClock {
+// The KLOPFDOG.CFG the objects read: the stick's own, then the emulator's options (a later
+// line wins), and a seed for the nonce pool: the simulated sensors are deterministic, a
+// real dog's are not. Written to a private file, removed when the emulator ends.
+class LinkConfigOverlay {
  public:
-  std::uint32_t now_us() const override {
-    return static_cast<std::uint32_t>(
-        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count());
+  LinkConfigOverlay(const Options& o, const std::string& stick) {
+    std::string text;
+    if (std::ifstream own(openr_host::resolve_ms_path(stick, kLinkConfigPath)); own) {
+      text.assign(std::istreambuf_iterator<char>(own), std::istreambuf_iterator<char>());
+      if (!text.empty() && text.back() != '\n') text += '\n';
+    }
+    text += "# klopfdog ers7-emulator's options\n";
+    if (!o.key_file.empty()) {
+      std::ifstream file(o.key_file);
+      const std::string key_text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      std::uint8_t key[protocol::kMaxKeyBytes];
+      const int size = protocol::parse_key_text(key_text.c_str(), key);
+      if (!file || size == 0) throw cli::UsageError("--key-file " + o.key_file + " holds no key (hex)");
+      text += "key = " + hex(key, static_cast<std::size_t>(size)) + "\n";
+    }
+    if (!o.camera_fps.empty()) text += "camera_fps = " + o.camera_fps + "\n";
+    if (!o.camera_scale.empty()) text += "camera_scale = " + o.camera_scale + "\n";
+    std::random_device device;
+    std::uint8_t seed[32];
+    for (auto& byte : seed) byte = static_cast<std::uint8_t>(device());
+    text += "nonce_seed = " + hex(seed, sizeof seed) + "\n";
+    if (o.report_motion) text += "report_motion = 1\n";
+    const char* tmp = std::getenv("TMPDIR");
+    std::string name =
+        std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/klopfdog-KLOPFDOG.CFG-XXXXXX";
+    std::vector<char> path(name.begin(), name.end());
+    path.push_back('\0');
+    const int fd = mkstemp(path.data());
+    if (fd < 0) throw std::runtime_error("cannot write " + name);
+    path_ = path.data();
+    const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    close(fd);
+    if (!written) throw std::runtime_error("cannot write " + path_);
+    openr_host::set_file_overlay(kLinkConfigPath, path_);
   }
+  ~LinkConfigOverlay() {
+    openr_host::clear_file_overlay();
+    if (!path_.empty()) unlink(path_.c_str());
+  }
+  LinkConfigOverlay(const LinkConfigOverlay&) = delete;
+  LinkConfigOverlay& operator=(const LinkConfigOverlay&) = delete;
+
+ private:
+  std::string path_;
 };
 
-// One line of the trainer's hands; unknown lines are reported and skipped.
-void obey_trainer_line(sim::Trainer& hands, const std::string& line) {
+// One line of the trainer's hands; unknown lines are reported and skipped. "press pause"
+// pushes the chest's pause button (on the ERS-7 each push toggles the pause).
+void obey_trainer_line(sim::Trainer& hands, openr_host::Runtime& runtime, const std::string& line) {
   std::istringstream words(line);
   std::string verb, argument;
   words >> verb >> argument;
+  if (argument == "pause" && (verb == "press" || verb == "release")) {
+    if (verb == "press") runtime.press_pause_button();
+    return;
+  }
   sim::TouchSensor sensor;
   if (sim::parse_touch_sensor(argument, &sensor)) {
     if (verb == "press") return hands.press(sensor);
@@ -137,7 +211,7 @@ void obey_trainer_line(sim::Trainer& hands, const std::string& line) {
 }
 
 // Whatever whole lines standard input holds now; never waits.
-void read_trainer_lines(sim::Trainer& hands, std::string& pending) {
+void read_trainer_lines(sim::Trainer& hands, openr_host::Runtime& runtime, std::string& pending) {
   pollfd p{STDIN_FILENO, POLLIN, 0};
   while (poll(&p, 1, 0) == 1 && (p.revents & POLLIN)) {
     char buffer[512];
@@ -146,64 +220,21 @@ void read_trainer_lines(sim::Trainer& hands, std::string& pending) {
     pending.append(buffer, static_cast<std::size_t>(n));
   }
   for (auto end = pending.find('\n'); end != std::string::npos; end = pending.find('\n')) {
-    obey_trainer_line(hands, pending.substr(0, end));
+    obey_trainer_line(hands, runtime, pending.substr(0, end));
     pending.erase(0, end + 1);
   }
 }
 
-// A quantile of the round trips (ms), from the link's 0.1 ms histogram.
-double histogram_quantile(const openr::RoundTripStats& s, double q) {
-  long seen = 0;
-  for (int i = 0; i < openr::RoundTripStats::kBuckets; ++i) {
-    seen += s.histogram[i];
-    if (seen > 0 && seen >= q * static_cast<double>(s.count))
-      return (i + 0.5) * static_cast<int>(openr::RoundTripStats::kBucketUs) / 1000.0;
-  }
-  return 0.0;
-}
-
-void print_link(const openr::AntLink& link, double seconds) {
-  std::printf(
-      "link: sessions %ld, bytes sent %ld (%.0f B/s, %.2f Mbit/s), camera images %ld, rejected: malformed "
-      "%ld, "
-      "crc %ld, unauthenticated %ld, replayed %ld, invalid %ld\n",
-      link.sessions(), link.bytes_sent(), link.bytes_sent() / seconds, link.bytes_sent() * 8e-6 / seconds,
-      link.camera_images_sent(), link.rejected(openr::kRejectMalformed), link.rejected(openr::kRejectCrc),
-      link.rejected(openr::kRejectUnauthenticated), link.rejected(openr::kRejectReplayed),
-      link.rejected(openr::kRejectInvalid));
-  const openr::RoundTripStats& r = link.round_trips();
-  if (r.count > 0) {
-    std::printf(
-        "sensor frame to action command round trip: %ld commands, min %.2f ms, median %.2f ms, p99 %.2f ms, "
-        "max %.2f ms\n",
-        r.count, r.min_us / 1000.0, histogram_quantile(r, 0.5), histogram_quantile(r, 0.99),
-        r.max_us / 1000.0);
-  }
-}
-
-// "motion t_us=... action=... walking=... state=..." when any of them changed since the last cycle.
-class MotionReport {
- public:
-  void update(const KlopfBody& body) {
-    const actions::Action action = body.executor().current();
-    const bool walking = body.executor().motion().walking();
-    const openr::SafetyState state = body.state();
-    if (action == action_ && walking == walking_ && state == state_) return;
-    action_ = action, walking_ = walking, state_ = state;
-    const auto us =
-        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
-    std::printf("motion t_us=%lld action=%s walking=%d state=%s\n", static_cast<long long>(us),
-                actions::action_name(action), walking ? 1 : 0, openr::safety_state_name(state));
-    std::fflush(stdout);
-  }
-
- private:
-  actions::Action action_ = actions::kActionCount;
-  bool walking_ = false;
-  openr::SafetyState state_ = openr::kSafetyStateCount;
+// Everything checked before the dog starts: the options, the key file, the stick.
+struct Prepared {
+  Options options;
+  std::unique_ptr<openr_host::MemoryStick> stick;
+  std::unique_ptr<LinkConfigOverlay> overlay;
 };
 
-int run(const Options& o) {
+int run(Prepared& prepared) {
+  const Options& o = prepared.options;
+  const openr_host::MemoryStick& stick = *prepared.stick;
   sim::DogWorldConfig world_config;
   motion::MotionGenerator pose(o.lie ? motion::kLie : motion::kStand);
   pose.next_frame(world_config.initial_joints.data());
@@ -211,22 +242,24 @@ int run(const Options& o) {
   if (o.ball_ahead_m > 0) world.trainer().show_ball_in_front(o.ball_ahead_m);
   sim::SimRobotComm port(world, {o.camera});
   openr_host::RuntimeConfig config;
-  config.connect_cfg = KLOPFDOG_OPENR_CONF_DIR "/CONNECT.CFG";
+  config.connect_cfg = stick.connect_cfg();
   config.listen_port_override = o.port;
   openr_host::Runtime runtime(config, port);
-  runtime.add_object(KlopfBody_object_type());
-  KlopfBody::use_link_config(link_config(o));
+  for (const openr_host::ObjectType* type : stick.types()) runtime.add_object(*type);
+  std::unique_ptr<openr_host::JointLog> joint_log;
+  std::unique_ptr<openr_host::SpeakerWav> speaker_wav;
+  if (!o.joint_log.empty())
+    runtime.set_joint_log((joint_log = std::make_unique<openr_host::JointLog>(o.joint_log)).get());
+  if (!o.speaker_wav.empty())
+    runtime.set_speaker_wav((speaker_wav = std::make_unique<openr_host::SpeakerWav>(o.speaker_wav)).get());
   runtime.boot();
-  auto* body = dynamic_cast<KlopfBody*>(runtime.object("KlopfBody"));
-  SteadyClock clock;
-  body->transport().set_clock(&clock);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   std::string trainer_pending;
-  MotionReport motion_report;
-  const auto started = Clock::now();
-  runtime.poll_network(0);  // the object's listen goes out: the endpoint binds
-  std::printf("klopfdog ers7-emulator: listening on 127.0.0.1:%d\n", runtime.bound_port(openr::kLinkPort));
+  runtime.poll_network(0);  // the objects' listens go out: the endpoints bind
+  if (const int bound = runtime.bound_port(kKlopfdogPort); bound >= 0) {
+    std::printf("klopfdog ers7-emulator: listening on 127.0.0.1:%d\n", bound);
+  }
   std::fflush(stdout);
 
   const auto period = std::chrono::milliseconds(ers7::kSensorUpdateMs);
@@ -234,12 +267,11 @@ int run(const Options& o) {
   std::vector<double> lateness_ms;
   lateness_ms.reserve(cycles > 0 ? static_cast<std::size_t>(cycles) : 1u << 20);
   auto next = Clock::now();
-  for (long i = 0; (cycles < 0 || i < cycles) && !stop_requested; ++i) {
-    if (o.trainer_stdin) read_trainer_lines(world.trainer(), trainer_pending);
+  for (long i = 0; (cycles < 0 || i < cycles) && !stop_requested && !runtime.shutdown_requested(); ++i) {
+    if (o.trainer_stdin) read_trainer_lines(world.trainer(), runtime, trainer_pending);
     const double late = std::chrono::duration<double, std::milli>(Clock::now() - next).count();
     if (lateness_ms.size() < lateness_ms.capacity()) lateness_ms.push_back(std::max(0.0, late));
     runtime.cycle();
-    if (o.report_motion) motion_report.update(*body);
     next += period;
     // Serve the network while waiting for the next cycle.
     for (auto left = next - Clock::now(); left > std::chrono::milliseconds(1); left = next - Clock::now()) {
@@ -248,9 +280,10 @@ int run(const Options& o) {
     }
     std::this_thread::sleep_until(next);
   }
-  const double seconds = std::max(1e-3, std::chrono::duration<double>(Clock::now() - started).count());
-  print_link(body->transport(), seconds);
-  runtime.shutdown();
+  runtime.shutdown();  // the objects' DoStop: klopfdog's prints the link's figures
+  if (joint_log) joint_log->close();
+  if (speaker_wav) speaker_wav->close();
+  std::fflush(stdout);
   std::printf(
       "cycles %zu, start lateness against the 32 ms period: median %.3f ms, p99 %.3f ms, worst %.3f ms\n",
       lateness_ms.size(), percentile(lateness_ms, 0.5), percentile(lateness_ms, 0.99),
@@ -262,8 +295,12 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   return cli::run_command("klopfdog ers7-emulator", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
-    const auto options = parse(args);
-    (void)link_config(options);  // a bad key file is bad input: refused before the dog starts
-    return [options] { return run(options); };
+    auto prepared = std::make_shared<Prepared>();
+    prepared->options = parse(args);
+    // A bad stick or key file is bad input: refused before the dog starts.
+    prepared->stick = std::make_unique<openr_host::MemoryStick>(prepared->options.memory_stick);
+    prepared->overlay =
+        std::make_unique<LinkConfigOverlay>(prepared->options, prepared->options.memory_stick);
+    return [prepared] { return run(*prepared); };
   });
 }
