@@ -45,7 +45,7 @@ constexpr const char* kLinkConfigPath = "/MS/OPEN-R/MW/CONF/KLOPFDOG.CFG";
 const char* kUsage =
     "usage: klopfdog ers7-emulator [--memory-stick DIR] [--seconds S] [--port P] [--lie] [--no-camera]\n"
     "                              [--ball AHEAD_M] [--key-file F] [--camera-fps N] [--camera-scale 1|2|4]\n"
-    "                              [--trainer-stdin] [--report-motion]\n"
+    "                              [--trainer-stdin] [--report-motion] [--joint-log F] [--speaker-wav F]\n"
     "  Runs a memory stick's OPEN-R objects against the simulated ERS-7 in real time: the objects\n"
     "  DIR/OPEN-R/MW/CONF/OBJECT.CFG lists (.BIN files made by the host SDK's mkbin, gzipped or\n"
     "  not), wired as its CONNECT.CFG says; files the objects open under /MS/ are read from DIR.\n"
