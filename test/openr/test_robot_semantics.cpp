@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -37,7 +38,9 @@ constexpr const char* kConnect =
     "Probe.Move.OCommandVectorData.S OVirtualRobotComm.Effector.OCommandVectorData.O\n"
     "Probe.Lights.OCommandVectorData.S OVirtualRobotComm.Effector.OCommandVectorData.O\n"
     "OVirtualRobotComm.Sensor.OSensorFrameVectorData.S Probe.Sensor.OSensorFrameVectorData.O\n"
-    "OVirtualRobotComm.FbkImageSensor.OFbkImageVectorData.S Probe.Image.OFbkImageVectorData.O\n";
+    "OVirtualRobotComm.FbkImageSensor.OFbkImageVectorData.S Probe.Image.OFbkImageVectorData.O\n"
+    "Probe.Speaker.OSoundVectorData.S OVirtualRobotAudioComm.Speaker.OSoundVectorData.O\n"
+    "OVirtualRobotAudioComm.Mic.OSoundVectorData.S Probe.Mic.OSoundVectorData.O\n";
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
@@ -411,6 +414,66 @@ TEST(OpenrSemantics, JointLogHasALocatorColumnPerJointAndARowPerFrame) {
   for (std::string f; std::getline(first, f, ',');) values.push_back(std::stod(f));
   ASSERT_EQ(values.size(), 21u);
   EXPECT_NEAR(values[1 + ers7::kNeckPan], (1000 + ers7::kNeckPan) / 1e6, 1e-9);
+  std::remove(path.c_str());
+}
+
+// The speaker plays what it is sent at its rate; --speaker-wav's file holds it as 16 kHz 16-bit.
+TEST(OpenrSemantics, TheSpeakerPlaysEachBufferAtItsRateIntoTheWav) {
+  FakeRobot robot;
+  const std::string path = temp_path("speaker.wav");
+  std::vector<std::int16_t> played;
+  {
+    Rig<FakeRobot> rig(robot);
+    openr_host::SpeakerWav wav(path);
+    rig.runtime.set_speaker_wav(&wav);
+    // 16 kHz 16-bit: 1024 bytes are 512 samples, 32 ms (Sony's SoundPlay sample's unit).
+    OSoundVectorData* a = rig.probe->sound_vector(0);
+    a->GetInfo(0)->dataSize = Probe::kSoundBytes;
+    a->GetInfo(0)->samplingRate = 16000;
+    a->GetInfo(0)->bitsPerSample = 16;
+    for (int i = 0; i < 512; ++i) {
+      const auto v = static_cast<std::uint16_t>(static_cast<std::int16_t>(i * 50 - 12800));
+      a->GetData(0)[2 * i] = static_cast<byte>(v & 0xff);
+      a->GetData(0)[2 * i + 1] = static_cast<byte>(v >> 8);
+    }
+    // 8 kHz 8-bit signed: 256 bytes, 32 ms too.
+    OSoundVectorData* b = rig.probe->sound_vector(1);
+    b->GetInfo(0)->dataSize = 256;
+    b->GetInfo(0)->samplingRate = 8000;
+    b->GetInfo(0)->bitsPerSample = 8;
+    for (int i = 0; i < 256; ++i) b->GetData(0)[i] = static_cast<byte>(static_cast<signed char>(i - 128));
+    rig.probe->send_sound(0);
+    rig.runtime.cycle();
+    EXPECT_EQ(rig.probe->speaker_readies, 1);
+    EXPECT_EQ(rig.probe->speaker_ready_frame, 4) << "ready once its 32 ms are out";
+    rig.probe->send_sound(1);
+    rig.runtime.cycle();
+    EXPECT_EQ(rig.probe->speaker_readies, 2);
+    EXPECT_EQ(rig.probe->speaker_ready_frame, 8);
+    rig.runtime.cycle();  // silence
+    EXPECT_GE(rig.probe->mic_notifies, 3) << "the microphones send every 32 ms";
+    EXPECT_EQ(rig.probe->mic_bytes, 2048u) << "32 ms of 16 kHz 16-bit stereo";
+    EXPECT_EQ(rig.probe->mic_rate, 16000);
+    EXPECT_EQ(rig.probe->mic_channels, osoundchannelSTEREO);
+    rig.runtime.set_speaker_wav(nullptr);
+    wav.close();
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 44u + 3 * 512 * 2) << "three cycles of 16 kHz 16-bit from the first sound on";
+  EXPECT_EQ(bytes.substr(0, 4), "RIFF");
+  EXPECT_EQ(bytes.substr(8, 8), "WAVEfmt ");
+  auto sample = [&](std::size_t i) {
+    return static_cast<std::int16_t>(static_cast<unsigned char>(bytes[44 + 2 * i]) |
+                                     static_cast<unsigned char>(bytes[45 + 2 * i]) << 8);
+  };
+  EXPECT_EQ(sample(0), -12800);
+  EXPECT_EQ(sample(511), 511 * 50 - 12800);
+  EXPECT_EQ(sample(512), -128 * 256) << "8-bit samples scaled to 16 bits";
+  EXPECT_EQ(sample(513), -128 * 256) << "an 8 kHz sample plays twice at 16 kHz";
+  EXPECT_EQ(sample(514), -127 * 256);
+  EXPECT_EQ(sample(1023), 127 * 256);
+  EXPECT_EQ(sample(1024), 0) << "silence once nothing plays";
   std::remove(path.c_str());
 }
 

@@ -315,6 +315,7 @@ void Runtime::cycle() {
       }
     }
   }
+  deliver_mic(first_frame);
   // The buffers that ended with the last frame: their Ready comes after the sensor
   // vector of the same 32 ms, so an object answers them knowing the latest frame.
   for (int i = 0; i < completed_count; ++i) ready(impl, *completed[static_cast<std::size_t>(i)]);
@@ -327,6 +328,46 @@ void Runtime::cycle() {
   watch_power();
   dispatch_messages(impl);
   ++cycle_;
+}
+
+// The microphones: 32 ms of 16 kHz 16-bit stereo every cycle (Level2 Reference Guide 3.2,
+// Model Information for ERS-7 3.2.2). The simulated dog hears nothing: silence.
+void Runtime::deliver_mic(longword frame_number) {
+  Impl& impl = *impl_;
+  auto& mics = impl.system[static_cast<int>(SystemService::kMic)];
+  if (mics.empty()) return;
+  if (impl.mic.region == nullptr) {
+    constexpr std::size_t kBytes = 16000 * 2 * 2 * klopfdog::ers7::kSensorUpdateMs / 1000;
+    const std::size_t info_bytes = sizeof(ODataVectorInfo) + sizeof(OSoundInfo);
+    const MemoryRegionID id = impl.allocate(info_bytes + kBytes);
+    auto* vector = reinterpret_cast<OSoundVectorData*>(impl.memory[id].get());
+    std::memset(vector, 0, info_bytes + kBytes);
+    vector->vectorInfo.memRegionID = id;
+    vector->vectorInfo.totalSize = info_bytes + kBytes;
+    vector->vectorInfo.type = odataSOUND_VECTOR;
+    vector->vectorInfo.infoOffset = sizeof(ODataVectorInfo);
+    vector->vectorInfo.infoSize = sizeof(OSoundInfo);
+    vector->vectorInfo.maxNumData = 1;
+    vector->vectorInfo.numData = 1;
+    OSoundInfo* info = vector->GetInfo(0);
+    info->type = odataSOUND;
+    info->primitiveID = static_cast<OPrimitiveID>(find_primitive("PRM:/r1/c1/c2/c3/m1-Mic:M1"));
+    info->frameSize = 2 * 2;
+    info->dataOffset = info_bytes;
+    info->maxDataSize = kBytes;
+    info->dataSize = kBytes;
+    info->actualDataSize = kBytes;
+    info->format = osoundformatPCM;
+    info->channel = osoundchannelSTEREO;
+    info->samplingRate = 16000;
+    info->bitsPerSample = 16;
+    impl.mic.region = new RCRegion(id, 0, vector, info_bytes + kBytes);
+  }
+  if (impl.mic.region->NumberOfReference() != 1) return;  // an object still holds the last one
+  reinterpret_cast<OSoundVectorData*>(impl.mic.region->Base())->GetInfo(0)->frameNumber = frame_number;
+  for (Connection* connection : mics) {
+    if (connection->observer_ready) notify(impl, *connection, impl.mic.region);
+  }
 }
 
 void Runtime::record_joints(OSensorFrameVectorData& sensors, int sample) {

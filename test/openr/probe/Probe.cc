@@ -5,15 +5,23 @@
 #include <OPENR/core_macro.h>
 
 Probe::Probe()
-    : move_readies(0),
+    : speaker_readies(0),
+      speaker_ready_frame(-1),
+      mic_notifies(0),
+      mic_bytes(0),
+      mic_rate(0),
+      mic_channels(0),
+      move_readies(0),
       lights_readies(0),
       sensor_notifies(0),
+      ir_frame_number(0),
       images(0),
       layers(0),
       power_notifies(0),
       observe_power(false),
       frames_now(0) {
   for (int i = 0; i < kRegions; ++i) move[i] = lights[i] = 0;
+  sound[0] = sound[1] = 0;
 }
 
 OStatus Probe::DoInit(const OSystemEvent&) {
@@ -22,6 +30,14 @@ OStatus Probe::DoInit(const OSystemEvent&) {
   SET_ALL_READY_AND_NOTIFY_ENTRY;
   OPENR::OpenPrimitive("PRM:/r1/c1/c2/c3/p1-Sensor:p1", &ir_id[0]);
   OPENR::OpenPrimitive("PRM:/r1/c1/c2/c3/p2-Sensor:p2", &ir_id[1]);
+  for (int i = 0; i < 2; ++i) {
+    MemoryRegionID id;
+    OSoundVectorData* vector = 0;
+    OPENR::NewSoundVectorData(1, kSoundBytes, &id, &vector);
+    vector->SetNumData(1);
+    sound[i] = new RCRegion(vector->vectorInfo.memRegionID, vector->vectorInfo.offset, vector,
+                            vector->vectorInfo.totalSize);
+  }
   for (int i = 0; i < kRegions; ++i) {
     MemoryRegionID id;
     OCommandVectorData* vector = 0;
@@ -56,6 +72,9 @@ OStatus Probe::DoDestroy(const OSystemEvent&) {
     if (move[i] != 0) move[i]->RemoveReference();
     if (lights[i] != 0) lights[i]->RemoveReference();
   }
+  for (int i = 0; i < 2; ++i) {
+    if (sound[i] != 0) sound[i]->RemoveReference();
+  }
   DELETE_ALL_SUBJECT_AND_OBSERVER;
   return oSUCCESS;
 }
@@ -68,6 +87,26 @@ void Probe::send_move(int first, int count) {
 void Probe::send_lights(int i) {
   subject[sbjLights]->SetData(lights[i]);
   subject[sbjLights]->NotifyObservers();
+}
+
+void Probe::send_sound(int i) {
+  subject[sbjSpeaker]->SetData(sound[i]);
+  subject[sbjSpeaker]->NotifyObservers();
+}
+
+void Probe::ReadySpeaker(const OReadyEvent& event) {
+  if (!event.IsAssert()) return;
+  ++speaker_readies;
+  speaker_ready_frame = frames_now != 0 ? frames_now() : -1;
+}
+
+void Probe::NotifyMic(const ONotifyEvent& event) {
+  OSoundVectorData* vector = reinterpret_cast<OSoundVectorData*>(const_cast<void*>(event.Data(0)));
+  ++mic_notifies;
+  mic_bytes = vector->GetInfo(0)->dataSize;
+  mic_rate = vector->GetInfo(0)->samplingRate;
+  mic_channels = vector->GetInfo(0)->channel;
+  observer[event.ObsIndex()]->AssertReady();
 }
 
 void Probe::ReadyMove(const OReadyEvent& event) {

@@ -31,6 +31,8 @@ class Probe : public OObject {
 
   void ReadyMove(const OReadyEvent& event);
   void ReadyLights(const OReadyEvent& event);
+  void ReadySpeaker(const OReadyEvent& event);
+  void NotifyMic(const ONotifyEvent& event);
   void NotifySensor(const ONotifyEvent& event);
   void NotifyImage(const ONotifyEvent& event);
   void PowerChanged(void* message);
@@ -45,6 +47,16 @@ class Probe : public OObject {
   }
   void send_move(int first, int count);  // SetData regions first..first+count-1, then NotifyObservers
   void send_lights(int i);
+  // The speaker: two sound vectors of one sound each, kSoundBytes of data.
+  enum { kSoundBytes = 1024 };
+  RCRegion* sound[2];
+  OSoundVectorData* sound_vector(int i) { return reinterpret_cast<OSoundVectorData*>(sound[i]->Base()); }
+  void send_sound(int i);
+  int speaker_readies;
+  long speaker_ready_frame;
+  int mic_notifies;
+  size_t mic_bytes;
+  word mic_rate, mic_channels;
   // What the probe saw.
   int move_readies;
   int lights_readies;

@@ -117,6 +117,7 @@ class Runtime {
 
  private:
   void play_speaker_frame();
+  void deliver_mic(longword frame_number);
   void record_joints(OSensorFrameVectorData& sensors, int sample);
   void watch_power();
 
