@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -62,17 +63,18 @@ Transport::~Transport() {
   if (lcm_) lcm_destroy(lcm_);
 }
 
-int Transport::handle(int timeout_ms) noexcept {
+int Transport::handle(int timeout_ms, int also) noexcept {
   int handled = 0;
   const int fd = fileno();
   for (int wait_ms = timeout_ms;; wait_ms = 0) {
     fd_set readable;
     FD_ZERO(&readable);
     FD_SET(fd, &readable);
+    if (also >= 0) FD_SET(also, &readable);
     timeval timeout{wait_ms / 1000, (wait_ms % 1000) * 1000};
-    const int ready = ::select(fd + 1, &readable, nullptr, nullptr, &timeout);
+    const int ready = ::select(std::max(fd, also) + 1, &readable, nullptr, nullptr, &timeout);
     if (ready < 0) return errno == EINTR ? handled : -1;
-    if (ready == 0) return handled;
+    if (!FD_ISSET(fd, &readable)) return handled;  // timed out, or `also` is readable
     if (lcm_handle(lcm_) != 0) return -1;
     ++handled;
   }

@@ -142,12 +142,14 @@ std::vector<std::uint8_t> load_key_file(const std::string& path) {
 struct Ers7Body::Link {
   explicit Link(const Ers7BodyConfig& c) : config(c), session(config.key, mac), input(kInputBytes) {
     wake_fd = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
-    if (wake_fd < 0) throw std::runtime_error("eventfd failed");
+    frame_fd = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+    if (wake_fd < 0 || frame_fd < 0) throw std::runtime_error("eventfd failed");
     image.resize(3 * ers7::kCameraWidth * ers7::kCameraHeight);
   }
   ~Link() {
     close_socket();
     ::close(wake_fd);
+    ::close(frame_fd);
   }
 
   void run();
@@ -170,12 +172,32 @@ struct Ers7Body::Link {
     const std::uint64_t one = 1;
     [[maybe_unused]] const auto written = ::write(wake_fd, &one, sizeof one);
   }
+  // The dog sends a sensor frame every 32 ms and hears nothing back for most of them.
+  // Linux would hold the ACK for such a frame (delayed ACK, 40 ms or more) hoping to
+  // send it with data, and a sender that waits for ACKs before sending more (Nagle's
+  // rule, which a robot's stack may keep: OPEN-R's IPStack has no TCP_NODELAY) holds
+  // its next frame until that ACK comes: a frame one period late. So the PC acknowledges
+  // every read at once. Linux forgets TCP_QUICKACK as it goes: set it on every read.
+  void acknowledge_at_once() {
+    const int yes = 1;
+    setsockopt(fd, IPPROTO_TCP, TCP_QUICKACK, &yes, sizeof yes);
+  }
+  // A sensor frame is waiting: frame_fd is readable (under `mutex`).
+  void signal_frame() {
+    const std::uint64_t one = 1;
+    [[maybe_unused]] const auto written = ::write(frame_fd, &one, sizeof one);
+  }
+  void clear_frame_signal() {
+    std::uint64_t count = 0;
+    [[maybe_unused]] const auto got = ::read(frame_fd, &count, sizeof count);
+  }
 
   Ers7BodyConfig config;
   OpenSslMac mac;
   PcSession session;
   std::atomic<bool> running{false};
   int wake_fd = -1;
+  int frame_fd = -1;
 
   // Shared with the caller's thread.
   mutable std::mutex mutex;
@@ -255,6 +277,7 @@ void Ers7Body::Link::go_down(const char* why) {
   health.state = health.connects > 0 ? LinkState::kDown : LinkState::kConnecting;
   health.last_problem = why;
   frames.clear();
+  clear_frame_signal();
 }
 
 bool Ers7Body::Link::send_bytes(const Frame& frame, int size) {
@@ -314,6 +337,7 @@ bool Ers7Body::Link::read_input() {
   if (input_size == input.size()) input_size = 0;  // cannot happen with frames bounded; never grow
   const ssize_t n = ::recv(fd, input.data() + input_size, input.size() - input_size, MSG_DONTWAIT);
   if (n > 0) {
+    acknowledge_at_once();
     input_size += static_cast<std::size_t>(n);
     std::lock_guard lock(mutex);
     health.bytes_received += n;
@@ -404,6 +428,7 @@ void Ers7Body::Link::on_session_frame(const FrameView& view) {
     convert(sensor, ball, frame);
     frames.push(frame);
     ++health.sensor_frames;
+    signal_frame();
     frame_ready.notify_one();
   } else if (decode_event(view, &event)) {
     events.push(event);
@@ -528,6 +553,7 @@ bool Ers7Body::read_frame(hal::SensorFrame& frame) noexcept {
   if (!link_ || health_ != hal::Health::kRunning) return false;
   std::lock_guard lock(link_->mutex);
   if (!link_->frames.pop(frame)) return false;
+  if (link_->frames.empty()) link_->clear_frame_signal();
   link_->last_frame_read = static_cast<std::uint32_t>(frame.frame_number - (ers7::kFramesPerUpdate - 1));
   return true;
 }
@@ -554,6 +580,8 @@ bool Ers7Body::frame_waiting() const noexcept {
   std::lock_guard lock(link_->mutex);
   return !link_->frames.empty();
 }
+
+int Ers7Body::frame_fd() const noexcept { return link_ ? link_->frame_fd : -1; }
 
 bool Ers7Body::wait_for_frame(std::chrono::milliseconds timeout) {
   if (!link_) return false;

@@ -50,6 +50,7 @@ AntLink::AntLink(LinkMailbox& mailbox)
   memset(rejected_, 0, sizeof rejected_);
   memset(session_key_, 0, sizeof session_key_);
   memset(sent_, 0, sizeof sent_);
+  memset(pump_times_, 0, sizeof pump_times_);
   memset(&round_trips_, 0, sizeof round_trips_);
   memset(&pong_, 0, sizeof pong_);
 }
@@ -168,7 +169,14 @@ void AntLink::on_receive(ANTENVMSG m) {
 void AntLink::on_send(ANTENVMSG m) {
   TCPEndpointSendMsg* msg = static_cast<TCPEndpointSendMsg*>(antEnvMsg::Receive(m));
   sending_ = false;
-  if (connected_ && msg->error != TCP_SUCCESS) close();
+  if (connected_ && msg->error != TCP_SUCCESS) {
+    close();
+    return;
+  }
+  /* What came while this send was out (a sensor frame among it, when a pong or a camera
+   * chunk went just before the pump) goes now, not with the next pump 32 ms later. The
+   * camera keeps to its pace: only pumps and receives send chunks. */
+  flush(false);
 }
 
 void AntLink::on_close(ANTENVMSG m) {
@@ -310,6 +318,12 @@ void AntLink::note_round_trip(uint32_t answers_frame) {
 /* ---- frames out ---- */
 
 void AntLink::pump() {
+  /* The round trip starts here, when the object hands its frame over, even if a send
+   * still out makes the frame wait. */
+  const long posted = mailbox_->sensor_frames();
+  PumpTime& pumped = pump_times_[posted % kSendTimes];
+  pumped.posted = posted;
+  pumped.time_us = clock_ ? clock_->now_us() : 0;
   const long credit = camera_credit_ + static_cast<long>(ers7::kSensorUpdateMs) * camera_fps_;
   camera_credit_ = credit < 2000 ? credit : 2000;
   if (state_ != kEstablished) {
@@ -355,7 +369,9 @@ int AntLink::append_session_frames(int at) {
     at = append(at, kSensor, encode_sensor(frame, send_buffer_ + at + kHeaderBytes));
     SentFrame& sent = sent_[frame.frame_number % kSendTimes];
     sent.frame_number = frame.frame_number;
-    sent.time_us = clock_ ? clock_->now_us() : 0;
+    const long posted = mailbox_->sensor_frames() - mailbox_->sensor_frames_waiting();
+    const PumpTime& pumped = pump_times_[posted % kSendTimes];
+    sent.time_us = clock_ == 0 ? 0u : pumped.posted == posted ? pumped.time_us : clock_->now_us();
   }
   HealthReport report;
   if (at < room && mailbox_->take_health(&report)) {
@@ -376,12 +392,12 @@ int AntLink::append_session_frames(int at) {
   return at;
 }
 
-void AntLink::flush() {
+void AntLink::flush(bool camera) {
   if (!connected_ || sending_ || closing_) return;
   int at = append_handshake(0);
   if (state_ == kEstablished) {
     at = append_session_frames(at);
-    at = append_camera(at);
+    if (camera) at = append_camera(at);
   }
   if (at == 0) return;
   TCPEndpointSendMsg msg(endpoint_, send_buffer_, at);

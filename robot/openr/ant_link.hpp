@@ -89,6 +89,11 @@ class AntLink {
   struct SentFrame {
     uint32_t frame_number, time_us;
   };
+  /* When the object handed over its posted-th sensor frame (one per pump). */
+  struct PumpTime {
+    long posted;
+    uint32_t time_us;
+  };
 
   void listen();
   void receive();
@@ -101,7 +106,7 @@ class AntLink {
   void handle_session_frame(const protocol::FrameView& view);
   void note_round_trip(uint32_t answers_frame);
   void reject(RejectReason reason) { ++rejected_[reason]; }
-  void flush();
+  void flush(bool camera = true);
   int append(int at, int type, int payload_size);
   int append_handshake(int at);
   int append_session_frames(int at);
@@ -151,6 +156,7 @@ class AntLink {
 
   const LinkClock* clock_;
   SentFrame sent_[kSendTimes];
+  PumpTime pump_times_[kSendTimes];
   RoundTripStats round_trips_;
 };
 

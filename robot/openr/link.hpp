@@ -150,7 +150,8 @@ class LinkMailbox : public LinkPort {
   bool take_health(HealthReport* report); /* the latest report, once */
   const HealthReport& latest_health() const { return health_; }
   long health_reports() const { return health_reports_; }
-  long sensor_frames() const { return sensor_frames_; }
+  long sensor_frames() const { return sensor_frames_; } /* posted so far */
+  int sensor_frames_waiting() const { return frames_.size(); }
   long dropped_frames() const { return frames_.dropped(); }
   /* The latest camera layer, copied plane by plane; 0 frames until one came. */
   long camera_layers() const { return camera_layers_; }

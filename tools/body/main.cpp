@@ -188,9 +188,15 @@ class BodyProcess {
 
   void pace(Clock::time_point start, long long frames) {
     if (backend_.ers7) {  // the dog's own 32 ms clock paces it
+      // One wait for both: the brain's messages and the dog's next frame, whichever comes
+      // first (polling for the frame would add up to a poll's period to every round trip).
+      ers7_link::Ers7Body& dog = backend_.ers7->body();
       const auto deadline = Clock::now() + std::chrono::milliseconds(40);
-      while (!stop_requested && !backend_.ers7->body().frame_waiting() && Clock::now() < deadline)
-        link_.handle(1);
+      for (auto now = Clock::now(); !stop_requested && !dog.frame_waiting() && now < deadline;
+           now = Clock::now()) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count() + 1;
+        link_.handle(static_cast<int>(left), dog.frame_fd());
+      }
       return;
     }
     switch (options_.pace) {

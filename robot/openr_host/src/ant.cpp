@@ -1,5 +1,6 @@
 // The stand-in's ANT network stack: TCP endpoints on real (loopback) sockets.
-// Send queues an operation; poll_network completes what the sockets allow and
+// Send queues an operation (a send's bytes go out at once, as far as the socket takes
+// them); poll_network completes what the sockets allow and
 // replies to the object's Extra entry with the completed message, as the stack's
 // asynchronous replies do on the robot. Nothing blocks; nothing allocates after the
 // endpoints exist. UDP endpoints are declared (UDPEndpointMsg.h) but not made.
@@ -71,6 +72,20 @@ bool open_listener(Endpoint& e, int robot_port, int override_port) {
 
 enum class Progress { kWaiting, kDone };
 
+// Writes what the socket takes of a send now: done when all of it is written, or when
+// the connection failed (op.sent then stays short of the message's size).
+Progress write_some(PendingOp& op, const Endpoint& e) {
+  auto* msg = reinterpret_cast<TCPEndpointSendMsg*>(op.message);
+  while (op.sent < msg->size) {
+    const ssize_t n = send(e.connection_fd, msg->buffer + op.sent,
+                           static_cast<std::size_t>(msg->size - op.sent), MSG_DONTWAIT | MSG_NOSIGNAL);
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return Progress::kWaiting;
+    if (n <= 0) return Progress::kDone;
+    op.sent += static_cast<int>(n);
+  }
+  return Progress::kDone;
+}
+
 // Tries to complete one operation; fills in the message's results when done.
 Progress advance(PendingOp& op, int override_port) {
   auto* base = reinterpret_cast<TCPEndpointBaseMsg*>(op.message);
@@ -104,17 +119,8 @@ Progress advance(PendingOp& op, int override_port) {
     }
     case TCPEndpoint_Operation_Send: {
       auto* msg = reinterpret_cast<TCPEndpointSendMsg*>(op.message);
-      while (op.sent < msg->size) {
-        const ssize_t n = send(e->connection_fd, msg->buffer + op.sent,
-                               static_cast<std::size_t>(msg->size - op.sent), MSG_DONTWAIT | MSG_NOSIGNAL);
-        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return Progress::kWaiting;
-        if (n <= 0) {
-          msg->error = TCP_CONNECTION_RESET;
-          return Progress::kDone;
-        }
-        op.sent += static_cast<int>(n);
-      }
-      msg->error = TCP_SUCCESS;
+      if (write_some(op, *e) == Progress::kWaiting) return Progress::kWaiting;
+      msg->error = op.sent == msg->size ? TCP_SUCCESS : TCP_CONNECTION_RESET;
       return Progress::kDone;
     }
     case TCPEndpoint_Operation_Close: {
@@ -142,6 +148,16 @@ void reply(Impl& i, PendingOp& op) {
 }
 
 }  // namespace
+
+// The IP stack runs beside the objects, not after them: a send's bytes leave as soon as
+// it is sent, not when the object's 32 ms cycle (and the simulator's work in it) is over.
+// Its reply still comes from poll_network, as the stack's message would.
+void start_send(PendingOp& op) {
+  auto* base = reinterpret_cast<TCPEndpointBaseMsg*>(op.message);
+  if (base->dstOperation != TCPEndpoint_Operation_Send) return;
+  const Endpoint* e = endpoint_of(base->dstModule);
+  if (e != nullptr && e->connection_fd >= 0) write_some(op, *e);
+}
 
 void close_endpoints(Impl& i) {
   for (int k = 0; k < i.endpoint_count; ++k) {
@@ -222,6 +238,7 @@ antError antEnvMsg::Send(antStackRef target, OID& sender_, int32 selector, int s
     op.size = size;
     op.sent = 0;
     std::memcpy(op.message, static_cast<const void*>(this), static_cast<std::size_t>(size));
+    openr_host::start_send(op);
     return ANT_SUCCESS;
   }
   return ANT_NOMEMORY;

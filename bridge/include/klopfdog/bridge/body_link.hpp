@@ -36,8 +36,9 @@ class BodyLink {
   bool publish_heartbeat(std::int64_t utime, std::int8_t state, std::int8_t watchdog,
                          const char* text) noexcept;
 
-  // Handles whatever has arrived, waiting up to timeout_ms. Returns false on an LCM error.
-  bool handle(int timeout_ms) noexcept { return transport_.handle(timeout_ms) >= 0; }
+  // Handles whatever has arrived, waiting up to timeout_ms (or until `also`, a descriptor,
+  // is readable). Returns false on an LCM error.
+  bool handle(int timeout_ms, int also = -1) noexcept { return transport_.handle(timeout_ms, also) >= 0; }
   // Lockstep: handles messages until the brain has acked the last published frame
   // (its command, if any, has been handled by then) or `timeout` passes.
   bool wait_for_ack(std::chrono::milliseconds timeout) noexcept;

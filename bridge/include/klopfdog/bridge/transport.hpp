@@ -38,8 +38,10 @@ class Transport {
   int fileno() const noexcept { return lcm_get_fileno(lcm_); }
 
   // Handles every message already waiting, or waits up to timeout_ms for one.
-  // Returns the number of messages handled, or -1 on an LCM error.
-  int handle(int timeout_ms) noexcept;
+  // Returns the number of messages handled, or -1 on an LCM error. With `also` (a
+  // descriptor, e.g. Ers7Body::frame_fd) the wait ends as well when `also` is readable;
+  // `also` is not read.
+  int handle(int timeout_ms, int also = -1) noexcept;
 
  private:
   std::string url_;

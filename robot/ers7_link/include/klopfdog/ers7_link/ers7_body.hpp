@@ -91,6 +91,9 @@ class Ers7Body final : public hal::Body {
   // Waits up to `timeout` for a frame to be waiting (for a loop paced by the robot).
   bool wait_for_frame(std::chrono::milliseconds timeout);
   bool frame_waiting() const noexcept;
+  // Readable while a frame is waiting (-1 before configure()): a loop that also waits on
+  // other descriptors (LCM's) wakes the moment a frame comes, not at its next timeout.
+  int frame_fd() const noexcept;
   LinkHealth link_health() const;
 
  private:
