@@ -5,12 +5,12 @@
 set -euo pipefail
 
 DEBIAN_PACKAGES=(
-  build-essential cmake ninja-build pkg-config clang-format
+  build-essential g++-multilib cmake ninja-build pkg-config clang-format
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libode-dev libosmesa6-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless libjchart2d-java
-  libssl-dev clang libclang-rt-14-dev
+  libssl-dev zlib1g-dev clang libclang-rt-14-dev
   python3 python3-pip python3-matplotlib python3-numpy
   iproute2
   tmux

@@ -31,7 +31,7 @@ inline openr_host::RuntimeConfig runtime_config() {
   openr_host::RuntimeConfig config;
   config.connect_cfg = KLOPFDOG_OPENR_CONF_DIR "/CONNECT.CFG";
   config.listen_port_override = 0;  // any free loopback port: tests run in parallel
-  config.log_to_stderr = false;
+  config.print_log = false;
   return config;
 }
 

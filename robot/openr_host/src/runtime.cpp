@@ -6,35 +6,16 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "internal.hpp"
 
 namespace openr_host {
 
-int design_count();
-int find_primitive(const char* locator);
 void close_endpoints(Impl& impl);
 
 namespace {
 Runtime* g_current = nullptr;
-
-constexpr const char* kRobot = "OVirtualRobotComm.";
-constexpr const char* kSensorService = "OVirtualRobotComm.Sensor.OSensorFrameVectorData.S";
-constexpr const char* kImageService = "OVirtualRobotComm.FbkImageSensor.OFbkImageVectorData.S";
-constexpr const char* kEffectorService = "OVirtualRobotComm.Effector.OCommandVectorData.O";
-
-bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
-
-std::string data_name(const std::string& service) {  // the third dotted field
-  std::stringstream fields(service);
-  std::string field;
-  for (int i = 0; i < 3 && std::getline(fields, field, '.'); ++i) {
-  }
-  return field;
-}
 
 OSystemEvent boot_event() { return OSystemEvent(oreasonBOOT, nullptr, 0); }
 }  // namespace
@@ -90,6 +71,8 @@ Runtime::~Runtime() {
   for (auto& connection : impl_->connections) {
     for (int i = 0; i < connection->queued; ++i)
       connection->queue[static_cast<std::size_t>(i)]->RemoveReference();
+    for (int i = 0; i < connection->buffered; ++i)
+      connection->buffer[static_cast<std::size_t>(i)]->RemoveReference();
   }
   g_current = nullptr;
 }
@@ -119,7 +102,8 @@ namespace {
 OSensorFrameVectorData* new_sensor_vector(Impl& impl, MemoryRegionID* id, std::size_t* bytes) {
   std::vector<OPrimitiveID> ids;
   for (int i = 0; i < design_count(); ++i) {
-    if (primitive_info(static_cast<OPrimitiveID>(i))->kind != PrimitiveKind::kCamera)
+    const PrimitiveKind kind = primitive_info(static_cast<OPrimitiveID>(i))->kind;
+    if (kind == PrimitiveKind::kJoint || kind == PrimitiveKind::kSensor)
       ids.push_back(static_cast<OPrimitiveID>(i));
   }
   const std::size_t n = ids.size();
@@ -145,39 +129,26 @@ OSensorFrameVectorData* new_sensor_vector(Impl& impl, MemoryRegionID* id, std::s
   return vector;
 }
 
-OFbkImageVectorData* new_image_vector(Impl& impl, MemoryRegionID* id, std::size_t* bytes) {
-  const std::size_t width = klopfdog::ers7::kCameraWidth, height = klopfdog::ers7::kCameraHeight;
-  const std::size_t info_bytes = sizeof(ODataVectorInfo) + sizeof(OFbkImageInfo);
-  *bytes = info_bytes + width * height * 3;
-  *id = impl.allocate(*bytes);
-  auto* vector = reinterpret_cast<OFbkImageVectorData*>(impl.memory[*id].get());
-  std::memset(vector, 0, *bytes);
-  vector->vectorInfo.memRegionID = *id;
-  vector->vectorInfo.totalSize = *bytes;
-  vector->vectorInfo.type = odataFBKIMAGE_VECTOR;
-  vector->vectorInfo.maxNumData = 1;
-  vector->vectorInfo.numData = 1;
-  OFbkImageInfo* info = vector->GetInfo(ofbkimageLAYER_H);
-  info->type = odataFBK_YCrCb;
-  info->primitiveID = static_cast<OPrimitiveID>(find_primitive("PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1"));
-  info->dataOffset = info_bytes;
-  info->dataSize = width * height * 3;
-  info->width = width;
-  info->height = height;
-  return vector;
-}
-
 }  // namespace
 
 void Runtime::init() {
   Impl& impl = *impl_;
-  for (auto& record : impl.objects) {
+  // CONNECT.CFG is read and checked against the objects' stubs before any object runs.
+  std::vector<const ObjectType*> types;
+  for (const auto& record : impl.objects) types.push_back(record.type);
+  const std::vector<Wire> wires = read_connect_cfg(config_.connect_cfg, types);
+  impl.messages.reserve(256);
+  impl.delivering.reserve(256);
+  for (std::size_t o = 0; o < impl.objects.size(); ++o) {
+    ObjectRecord& record = impl.objects[o];
+    InObject in(impl, static_cast<int>(o));
     record.object = record.type->make();
     record.object->myOID_.SetAddress(&record);
   }
-  for (auto& record : impl.objects) {
+  for (std::size_t o = 0; o < impl.objects.size(); ++o) {
+    InObject in(impl, static_cast<int>(o));
     this->record(CallKind::kInit);
-    record.object->Init(boot_event());
+    impl.objects[o].object->Init(boot_event());
   }
   // The robot's buffers, made once.
   for (RCRegion*& region : impl.sensor_regions) {
@@ -189,178 +160,97 @@ void Runtime::init() {
   {
     MemoryRegionID id;
     std::size_t bytes;
-    OFbkImageVectorData* vector = new_image_vector(impl, &id, &bytes);
+    OFbkImageVectorData* vector = new_image_vector(
+        impl, static_cast<OPrimitiveID>(find_primitive("PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1")), &id,
+        &bytes);
     impl.image_region = new RCRegion(id, 0, vector, bytes);
   }
-  // CONNECT.CFG: each line "<subject service> <observer service>".
-  std::ifstream file(config_.connect_cfg);
-  if (!file) throw std::runtime_error("cannot read " + config_.connect_cfg);
-  std::string line;
-  int line_number = 0;
-  while (std::getline(file, line)) {
-    ++line_number;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-    std::stringstream words(line);
-    std::string subject, observer;
-    if (!(words >> subject)) continue;
-    const std::string where = config_.connect_cfg + ":" + std::to_string(line_number) + ": ";
-    if (!(words >> observer)) throw std::runtime_error(where + "a subject without an observer");
-    if (data_name(subject) != data_name(observer)) throw std::runtime_error(where + "the data names differ");
+  // The wires: each end an object's subject or observer (registered in its DoInit) or a
+  // system service; several connections may share either end.
+  for (const Wire& wire : wires) {
+    const std::string at = config_.connect_cfg + ":" + std::to_string(wire.line) + ": ";
     auto connection = std::make_unique<Connection>();
-    const bool robot_subject = starts_with(subject, kRobot);
-    const bool robot_observer = starts_with(observer, kRobot);
-    if (robot_subject == robot_observer) {
-      throw std::runtime_error(where + "the host stand-in wires objects to OVirtualRobotComm only");
-    }
-    const std::string& own = robot_subject ? observer : subject;
-    for (std::size_t o = 0; o < impl.objects.size() && connection->object < 0; ++o) {
-      const ObjectType& type = *impl.objects[o].type;
-      const int count = robot_subject ? type.observers : type.subjects;
-      const char* const* services = robot_subject ? type.observer_services : type.subject_services;
-      for (int s = 0; s < count; ++s) {
-        if (own != services[s]) continue;
-        const auto& registered = impl.objects[o].registered;
-        if (std::find(registered.begin(), registered.end(), own) == registered.end()) {
-          throw std::runtime_error(where + own + " was not registered in DoInit (REGISTER_ALL_ENTRY)");
-        }
-        connection->object = static_cast<int>(o);
-        connection->service = s;
+    connection->subject = wire.subject;
+    connection->observer = wire.observer;
+    connection->line = wire.line;
+    auto object_end = [&](const WireEnd& end, const std::string& name, bool subject) {
+      ObjectRecord& record = impl.objects[static_cast<std::size_t>(end.object)];
+      const auto& registered = record.registered;
+      if (std::find(registered.begin(), registered.end(), name) == registered.end())
+        throw StickError(at + name + " was not registered in DoInit (REGISTER_ALL_ENTRY)");
+      if (subject) {
+        connection->subject_at = record.type->subject_at(*record.object, end.service);
+        if (connection->subject_at == nullptr)
+          throw StickError(at + name + ": the object has no such subject");
+      } else {
+        connection->observer_at = record.type->observer_at(*record.object, end.service);
+        if (connection->observer_at == nullptr)
+          throw StickError(at + name + ": the object has no such observer");
       }
-    }
-    if (connection->object < 0) throw std::runtime_error(where + "no object offers " + own);
-    OObject& object = *impl.objects[static_cast<std::size_t>(connection->object)].object;
-    const ObjectType& type = *impl.objects[static_cast<std::size_t>(connection->object)].type;
-    if (subject == kSensorService || subject == kImageService) {
-      connection->end =
-          subject == kSensorService ? Connection::RobotEnd::kSensor : Connection::RobotEnd::kImage;
-      connection->attach(*type.observer_at(object, connection->service));
-      (subject == kSensorService ? impl.sensor : impl.image) = connection.get();
-    } else if (observer == kEffectorService) {
-      connection->end = Connection::RobotEnd::kEffector;
-      connection->attach(*type.subject_at(object, connection->service));
-      connection->observer_ready = true;  // the effector has room from the start
-      impl.effector = connection.get();
-    } else {
-      throw std::runtime_error(where + "OVirtualRobotComm has no service " +
-                               (robot_subject ? subject : observer));
+    };
+    if (!wire.subject.is_system()) object_end(wire.subject, wire.subject_name, true);
+    if (!wire.observer.is_system()) object_end(wire.observer, wire.observer_name, false);
+    const WireEnd* system = wire.subject.is_system()    ? &wire.subject
+                            : wire.observer.is_system() ? &wire.observer
+                                                        : nullptr;
+    if (system != nullptr) {
+      const WireEnd& own = system == &wire.subject ? wire.observer : wire.subject;
+      connection->end = system->system;
+      connection->object = own.object;
+      connection->service = own.service;
+      // The effector and the speaker have room from the start.
+      if (system == &wire.observer) connection->observer_ready = true;
+      impl.system[static_cast<std::size_t>(system->system)].push_back(connection.get());
     }
     impl.connections.push_back(std::move(connection));
   }
 }
 
 void Runtime::start() {
-  for (auto& record : impl_->objects) {
+  Impl& impl = *impl_;
+  for (std::size_t o = 0; o < impl.objects.size(); ++o) {
+    InObject in(impl, static_cast<int>(o));
     this->record(CallKind::kStart);
-    record.object->Start(boot_event());
+    impl.objects[o].object->Start(boot_event());
   }
+  dispatch_messages(impl);  // what the objects said to each other in DoStart
 }
 
 void Runtime::stop() {
   const OSystemEvent event(oreasonSHUTDOWN, nullptr, 0);
-  for (auto& record : impl_->objects) {
-    if (record.object == nullptr) continue;
+  Impl& impl = *impl_;
+  for (std::size_t o = 0; o < impl.objects.size(); ++o) {
+    if (impl.objects[o].object == nullptr) continue;
+    InObject in(impl, static_cast<int>(o));
     this->record(CallKind::kStop);
-    record.object->Stop(event);
+    impl.objects[o].object->Stop(event);
   }
+  dispatch_messages(impl);
 }
 
 void Runtime::destroy() {
   const OSystemEvent event(oreasonSHUTDOWN, nullptr, 0);
-  for (auto& record : impl_->objects) {
-    if (record.object == nullptr) continue;
-    this->record(CallKind::kDestroy);
-    record.object->Destroy(event);
-  }
-  for (auto& record : impl_->objects) {
-    delete record.object;
-    record.object = nullptr;
-  }
-}
-
-namespace {
-
-RCRegion* free_region(std::array<RCRegion*, Impl::kSensorRegions>& regions) {
-  for (RCRegion* region : regions) {
-    if (region->NumberOfReference() == 1) return region;
-  }
-  return nullptr;
-}
-
-// Hands one region to an observer's Notify handler, as the stub would.
-void notify(Impl& impl, Connection& connection, RCRegion* region) {
-  ObjectRecord& record = impl.objects[static_cast<std::size_t>(connection.object)];
-  connection.observer_ready = false;  // one notification per AssertReady
-  ONotifyEvent event;
-  event.SetIndex(connection.service);
-  event.SetNumOfData(1);
-  event.SetNumOfNotify(1);
-  region->AddReference();
-  event.SetData(0, region);
-  if (NotifyFn fn = record.type->notify[connection.service]) fn(*record.object, event);
-  region->RemoveReference();
-}
-
-}  // namespace
-
-void Runtime::cycle() {
   Impl& impl = *impl_;
-  poll_network(0);
-  // The effector plays the buffer queued for this 32 ms (or holds, if none came).
-  RCRegion* playing = nullptr;
-  if (impl.effector != nullptr && impl.effector->queued > 0) {
-    playing = impl.effector->queue[0];
-    impl.effector->queued = 0;
-  } else if (impl.effector != nullptr && cycle_ > 0) {
-    ++effector_underruns_;
+  // Messages still queued go nowhere: drop them and their regions.
+  for (const Message& m : impl.messages) {
+    for (int i = 0; i < m.count; ++i) m.regions[static_cast<std::size_t>(i)]->RemoveReference();
   }
-  RCRegion* sensors = free_region(impl.sensor_regions);
-  if (sensors == nullptr) sensors = impl.sensor_regions[0];  // an object holds them all: reuse the oldest
-  auto* sensor_vector = reinterpret_cast<OSensorFrameVectorData*>(sensors->Base());
-  const longword first_frame = static_cast<longword>(cycle_ * klopfdog::ers7::kFramesPerUpdate + 1);
-  for (int i = 0; i < static_cast<int>(sensor_vector->vectorInfo.numData); ++i) {
-    sensor_vector->GetInfo(i)->frameNumber = first_frame;
+  impl.messages.clear();
+  for (std::size_t o = 0; o < impl.objects.size(); ++o) {
+    if (impl.objects[o].object == nullptr) continue;
+    InObject in(impl, static_cast<int>(o));
+    this->record(CallKind::kDestroy);
+    impl.objects[o].object->Destroy(event);
   }
-  robot_->update(playing != nullptr ? reinterpret_cast<const OCommandVectorData*>(playing->Base()) : nullptr,
-                 power_, *sensor_vector);
-  if (playing != nullptr) playing->RemoveReference();
-  if (impl.sensor != nullptr) {
-    if (impl.sensor->observer_ready) {
-      notify(impl, *impl.sensor, sensors);
-    } else {
-      ++sensor_withheld_;
-    }
+  for (auto& connection : impl.connections) {  // the objects' subjects and observers go with them
+    connection->subject_at = nullptr;
+    connection->observer_at = nullptr;
   }
-  if (impl.image != nullptr && impl.image->observer_ready && impl.image_region->NumberOfReference() == 1) {
-    auto* image = reinterpret_cast<OFbkImageVectorData*>(impl.image_region->Base());
-    if (robot_->capture(*image)) {
-      image->GetInfo(ofbkimageLAYER_H)->frameNumber = first_frame;
-      notify(impl, *impl.image, impl.image_region);
-    }
+  for (std::size_t o = 0; o < impl.objects.size(); ++o) {
+    InObject in(impl, static_cast<int>(o));
+    delete impl.objects[o].object;
+    impl.objects[o].object = nullptr;
   }
-  // The effector has room again: ASSERT-READY to the object's subject.
-  if (impl.effector != nullptr && impl.effector->queued < Connection::kEffectorQueue) {
-    impl.effector->observer_ready = true;
-    ObjectRecord& record = impl.objects[static_cast<std::size_t>(impl.effector->object)];
-    if (ReadyFn fn = record.type->ready[impl.effector->service]) {
-      fn(*record.object, OReadyEvent(impl.effector->service, objcommCMD_ASSERT_READY));
-    }
-  }
-  ++cycle_;
-}
-
-void Runtime::press_pause_button() {
-  paused_ = !paused_;
-  if (paused_) power_.motor_power = false;  // the button cuts motor power in hardware
-}
-
-void Runtime::set_motor_power(bool on) {
-  record(on ? CallKind::kMotorPowerOn : CallKind::kMotorPowerOff);
-  power_.motor_power = on && !paused_;
-}
-
-void Runtime::set_gain(int joint, bool on) {
-  record(on ? CallKind::kEnableJointGain : CallKind::kDisableJointGain, joint);
-  power_.gain[static_cast<std::size_t>(joint)] = on;
 }
 
 int Runtime::bound_port(int robot_port) const {
@@ -372,94 +262,3 @@ int Runtime::bound_port(int robot_port) const {
 }
 
 }  // namespace openr_host
-
-// ---- the OPENR API ----
-
-namespace {
-openr_host::Runtime& runtime() {
-  openr_host::Runtime* r = openr_host::Runtime::current();
-  if (r == nullptr) throw std::logic_error("an OPENR call without a host runtime");
-  return *r;
-}
-int joint_of(OPrimitiveID id) {
-  const openr_host::PrimitiveInfo* info = openr_host::primitive_info(id);
-  return info != nullptr && info->kind == openr_host::PrimitiveKind::kJoint ? info->index : -1;
-}
-}  // namespace
-
-namespace OPENR {
-
-OStatus OpenPrimitive(const char* locator, OPrimitiveID* primitiveID) {
-  const int index = openr_host::find_primitive(locator);
-  if (index < 0) return oNOT_FOUND;
-  *primitiveID = static_cast<OPrimitiveID>(index);
-  return oSUCCESS;
-}
-
-OStatus ClosePrimitive(OPrimitiveID) { return oSUCCESS; }
-
-OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID, OCommandVectorData** baseAddr) {
-  openr_host::Impl& impl = runtime().impl();
-  const std::size_t info_bytes = sizeof(ODataVectorInfo) + numCommands * sizeof(OCommandInfo);
-  const std::size_t bytes = info_bytes + numCommands * sizeof(OCommandData);
-  const MemoryRegionID id = impl.allocate(bytes);
-  auto* vector = reinterpret_cast<OCommandVectorData*>(impl.memory[id].get());
-  std::memset(vector, 0, bytes);
-  vector->vectorInfo.memRegionID = id;
-  vector->vectorInfo.totalSize = bytes;
-  vector->vectorInfo.type = odataCOMMAND_VECTOR;
-  vector->vectorInfo.maxNumData = numCommands;
-  vector->vectorInfo.numData = numCommands;
-  for (std::size_t i = 0; i < numCommands; ++i) {
-    OCommandInfo* info = vector->GetInfo(static_cast<int>(i));
-    info->frameSize = sizeof(OCommandValue);
-    info->dataOffset = info_bytes + i * sizeof(OCommandData);
-    info->dataSize = sizeof(OCommandData);
-  }
-  *memID = id;
-  *baseAddr = vector;
-  return oSUCCESS;
-}
-
-OStatus DeleteCommandVectorData(MemoryRegionID memID) {
-  runtime().impl().release(memID);
-  return oSUCCESS;
-}
-
-OStatus SetMotorPower(OPower power) {
-  runtime().set_motor_power(power == opowerON);
-  return oSUCCESS;
-}
-
-OStatus EnableJointGain(OPrimitiveID id) {
-  const int joint = joint_of(id);
-  if (joint < 0) return oINVALID_PRIMITIVE_ID;
-  runtime().set_gain(joint, true);
-  return oSUCCESS;
-}
-
-OStatus DisableJointGain(OPrimitiveID id) {
-  const int joint = joint_of(id);
-  if (joint < 0) return oINVALID_PRIMITIVE_ID;
-  runtime().set_gain(joint, false);
-  return oSUCCESS;
-}
-
-OStatus SetJointGain(OPrimitiveID id, word, word, word, word, word, word) {
-  const int joint = joint_of(id);
-  if (joint < 0) return oINVALID_PRIMITIVE_ID;
-  runtime().record(openr_host::CallKind::kSetJointGain, joint);
-  return oSUCCESS;
-}
-
-OStatus GetPowerStatus(OPowerStatus* status) {
-  openr_host::Runtime& r = runtime();
-  *status = OPowerStatus();
-  status->robotStatus = (r.paused() ? orsbPAUSE : 0u) | (r.power().motor_power ? orsbMOTOR_POWER : 0u) |
-                        (r.battery_percent() < 15 ? orsbBATTERY_CAPACITY_LOW : 0u);
-  status->remainingCapacity = static_cast<word>(std::clamp(r.battery_percent(), 0, 100));
-  status->temperature = static_cast<word>(std::clamp(r.temperature_c() * 100.0, 0.0, 65535.0));
-  return oSUCCESS;
-}
-
-}  // namespace OPENR

@@ -47,7 +47,7 @@ struct RuntimeConfig {
   std::string connect_cfg;        // path of CONNECT.CFG
   int listen_port_override = -1;  // -1: the port the object asks for; 0: any free port; else that port
   std::size_t call_log_capacity = 1 << 16;
-  bool log_to_stderr = true;  // OSYSLOG / OSYSPRINT output
+  bool print_log = true;  // OSYSLOG / OSYSPRINT on standard output, each line prefixed "[ObjectName] "
 };
 
 struct Impl;  // the runtime's insides (src/internal.hpp)
@@ -113,7 +113,7 @@ class Runtime {
   OVirtualRobotComm& robot() { return *robot_; }
   int battery_percent() const { return battery_percent_; }
   double temperature_c() const { return temperature_c_; }
-  bool log_to_stderr() const { return config_.log_to_stderr; }
+  bool print_log() const { return config_.print_log; }
 
  private:
   void play_speaker_frame();
