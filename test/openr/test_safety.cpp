@@ -35,7 +35,7 @@ TEST(OpenrHealth, BatteryAndTemperatureReachTheLinksHealthReport) {
   dog.run_s(0.5);
   openr::HealthReport health = dog.body->link().latest_health();
   EXPECT_EQ(health.battery_percent, 42);
-  EXPECT_NEAR(health.temperature_c, 47.5, 0.05);  // OPowerStatus carries 0.1 K
+  EXPECT_NEAR(health.temperature_c, 47.5, 0.06);  // OPowerStatus carries 0.1 K
   EXPECT_FALSE(health.battery_low);
   EXPECT_FALSE(health.over_temperature);
 

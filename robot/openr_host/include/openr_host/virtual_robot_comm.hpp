@@ -81,10 +81,11 @@ struct PowerState {
     const JointGain& g = gain[static_cast<std::size_t>(joint)];
     return motor_power && g.enabled && g.p != 0;
   }
-  // No torque at all: the gain was disabled, or enabled with no gain values set since.
+  // No torque at all: motor power off, the gain disabled, or enabled with no gain
+  // values set since. (A joint no gain call has touched holds: the docs do not say what
+  // the servos do before a program's first gain call.)
   bool joint_limp(int joint) const {
-    const JointGain& g = gain[static_cast<std::size_t>(joint)];
-    return g.touched && !(g.enabled && g.p != 0);
+    return gain[static_cast<std::size_t>(joint)].touched && !joint_driven(joint);
   }
 };
 
