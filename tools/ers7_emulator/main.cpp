@@ -188,14 +188,14 @@ class LinkConfigOverlay {
   std::string path_;
 };
 
-// One line of the trainer's hands; unknown lines are reported and skipped. "press pause"
-// pushes the chest's pause button (on the ERS-7 each push toggles the pause).
+// One line of the trainer's hands; unknown lines are reported and skipped. The chest's
+// pause button reads as down (OPowerStatus's orsbPAUSE) from "press pause" to "release pause".
 void obey_trainer_line(sim::Trainer& hands, openr_host::Runtime& runtime, const std::string& line) {
   std::istringstream words(line);
   std::string verb, argument;
   words >> verb >> argument;
   if (argument == "pause" && (verb == "press" || verb == "release")) {
-    if (verb == "press") runtime.press_pause_button();
+    if ((verb == "press") != runtime.paused()) runtime.press_pause_button();  // down while held
     return;
   }
   sim::TouchSensor sensor;
