@@ -126,7 +126,7 @@ TEST(Ers7Link, TheRobotsBatteryAndTemperatureReachThePc) {
   controller.run(800ms, actions::kNone);
   const auto health = body.link_health();
   EXPECT_EQ(health.robot_battery_percent, 7);
-  EXPECT_NEAR(health.robot_temperature_c, 61.5, 0.01);
+  EXPECT_NEAR(health.robot_temperature_c, 61.5, 0.06);  // the robot reads 0.1 K steps
   EXPECT_TRUE(health.robot_battery_low);
   EXPECT_TRUE(health.robot_over_temperature);
 }
