@@ -22,7 +22,7 @@ const char* const kCommands[][2] = {
     {"body",
      "a body on the LCM channels: the simulated dog (--backend sim) or a real ERS-7 (--backend ers7)"},
     {"sim", "run the simulated dog headless through timed actions; save pictures"},
-    {"ers7-emulator", "klopfdog's on-robot OPEN-R objects on the host stand-in, driving the simulated dog"},
+    {"ers7-emulator", "a memory stick's OPEN-R objects driving the simulated dog"},
     {"calibrate-ball", "fit the ball's colour range from a captured camera frame"},
     {"protocol", "run a conditioning protocol (CSV) through the core and print a trace"},
     {"demo", "train the learning core alone, headless, as a person would"},
