@@ -292,6 +292,25 @@ void Runtime::cycle() {
     }
   }
   if (underrun) ++effector_underruns_;
+  // The camera's image of this instant is rendered before any object hears of the 32 ms:
+  // on the robot the camera is hardware beside the CPU, and here its render (about 1 ms)
+  // would otherwise hold up what an object does next, e.g. the PC's answer to the sensor
+  // frame the object has just sent (the round trip's tail, docs/protocol.md).
+  auto& images = impl.system[static_cast<int>(SystemService::kImage)];
+  const auto capture_image = [&]() -> bool {
+    bool image_wanted = false;
+    for (Connection* connection : images) image_wanted |= connection->observer_ready;
+    if (!image_wanted || impl.image_region->NumberOfReference() != 1) return false;
+    auto* image = reinterpret_cast<OFbkImageVectorData*>(impl.image_region->Base());
+    if (!robot_->capture(*image, static_cast<std::uint16_t>(impl.field_counter + 1))) return false;
+    ++impl.field_counter;
+    write_tags(*image, impl.field_counter);
+    for (std::size_t layer = 0; layer < image->vectorInfo.numData; ++layer)
+      image->GetInfo(static_cast<int>(layer))->frameNumber =
+          first_frame + klopfdog::ers7::kFramesPerUpdate - 1;
+    return true;
+  };
+  const bool captured = capture_image();
   for (Connection* connection : impl.system[static_cast<int>(SystemService::kSensor)]) {
     if (connection->observer_ready) {
       notify(impl, *connection, sensors);
@@ -299,21 +318,8 @@ void Runtime::cycle() {
       ++sensor_withheld_;
     }
   }
-  auto& images = impl.system[static_cast<int>(SystemService::kImage)];
-  bool image_wanted = false;
-  for (Connection* connection : images) image_wanted |= connection->observer_ready;
-  if (image_wanted && impl.image_region->NumberOfReference() == 1) {
-    auto* image = reinterpret_cast<OFbkImageVectorData*>(impl.image_region->Base());
-    if (robot_->capture(*image, static_cast<std::uint16_t>(impl.field_counter + 1))) {
-      ++impl.field_counter;
-      write_tags(*image, impl.field_counter);
-      for (std::size_t layer = 0; layer < image->vectorInfo.numData; ++layer)
-        image->GetInfo(static_cast<int>(layer))->frameNumber =
-            first_frame + klopfdog::ers7::kFramesPerUpdate - 1;
-      for (Connection* connection : images) {
-        if (connection->observer_ready) notify(impl, *connection, impl.image_region);
-      }
-    }
+  for (Connection* connection : images) {
+    if (captured && connection->observer_ready) notify(impl, *connection, impl.image_region);
   }
   deliver_mic(first_frame);
   // The buffers that ended with the last frame: their Ready comes after the sensor
