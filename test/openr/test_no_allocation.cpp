@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 #include <malloc.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <string>
 
 #include "../support/allocation_counter.hpp"
 #include "emulated_dog.hpp"
+#include "openr_host/recorders.hpp"
 
 using namespace klopfdog;
 
@@ -21,6 +25,12 @@ TEST(OpenrNoAllocation, SixtySecondsAfterDoStartAllocateNothing) {
       "%zu\n",
       heap_at_start - heap_before, sizeof(KlopfBody));
   dog.run_until_running();
+  // The joint log and the speaker's WAV write every frame: into buffers made up front.
+  const std::string log_path = "/tmp/klopfdog_no_allocation_" + std::to_string(::getpid());
+  openr_host::JointLog joint_log(log_path + ".csv");
+  openr_host::SpeakerWav speaker_wav(log_path + ".wav");
+  dog.runtime.set_joint_log(&joint_log);
+  dog.runtime.set_speaker_wav(&speaker_wav);
 
   test::AllocationScope scope;
   const actions::Action plan[] = {actions::kForward, actions::kSit, actions::kStand, actions::kBackward,
@@ -40,5 +50,7 @@ TEST(OpenrNoAllocation, SixtySecondsAfterDoStartAllocateNothing) {
     }
   }
   EXPECT_EQ(scope.count(), 0) << (test::counts_malloc() ? "malloc and new" : "operator new") << " counted";
+  dog.runtime.set_joint_log(nullptr);
+  dog.runtime.set_speaker_wav(nullptr);
   EXPECT_GE(dog.body->sensor_frames(), 60 * 31);
 }
