@@ -12,7 +12,8 @@ set(openr_programs_run ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pro
                        $<TARGET_FILE:klopfdog> --work ${openr_programs_work})
 
 # Each runs the emulated dog in real time: one at a time, so that timing is the program's.
-foreach(program frames16 objcomm multi_effector led_ear joint_value limp camera_bands power_button)
+foreach(program frames16 objcomm multi_effector led_ear joint_value limp camera_bands power_button
+                power_battery)
   add_test(NAME openr_programs.${program} COMMAND ${openr_programs_run} --program ${program})
   set_tests_properties(openr_programs.${program} PROPERTIES LABELS "openr;openr_programs" TIMEOUT 180
                                                             RESOURCE_LOCK ers7_emulator_realtime)

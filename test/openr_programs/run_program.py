@@ -502,6 +502,35 @@ def check_power_button(checks, emu, log):
 
 
 # Seconds to run, the checks, whether they read the joint log.
+def run_power_battery(args, stick, joint_log, checks):
+    seconds = PROGRAMS["power_battery"][0]
+    emu = Emulator(args, stick, seconds, joint_log, ["--trainer-stdin"])
+    if not checks.check(emu.wait_for(r"HOLD buffer 8 ", 20), "Holder runs"):
+        emu.finish(5)
+        return emu
+    emu.send("battery 40")
+    time.sleep(1.0)
+    emu.low_at = time.monotonic() - emu.started
+    emu.send("battery 3")
+    code = emu.finish(seconds + 20 - emu.low_at)
+    checks.check(code == 0, "the emulator ended normally (exit %s)" % code)
+    checks.check(0 < emu.ended - emu.low_at <= 4,
+                 "OPENR::Shutdown ended the run %.1f s after the battery went low (--seconds %d)" %
+                 (emu.ended - emu.low_at, seconds))
+    return emu
+
+
+def check_power_battery(checks, emu, log):
+    power = object_lines(checks, emu, "PowerMonitor", "POWER", 3)
+    checks.check(not any(p.startswith("pause") for p in power), "nobody pressed the pause button")
+    low = [p for p in power if p.startswith("battery low:")]
+    checks.check(len(low) == 1 and re.search(r"battery [0-9] %", low[0]) is not None,
+                 "the monitor saw the battery low at 3 %%, not at 40 %% (%s)" % low)
+    shutdowns = [p for p in power if p.startswith("shutdown")]
+    checks.check(len(shutdowns) == 1 and "battery low" in shutdowns[0] and "0x000c" in shutdowns[0],
+                 "a low battery shuts the dog down to boot on the pause button or the station (%s)" % shutdowns)
+
+
 PROGRAMS = {
     "frames16": (5, check_frames16, True),
     "objcomm": (4, check_objcomm, False),
@@ -511,16 +540,22 @@ PROGRAMS = {
     "limp": (8, check_limp, True),
     "camera_bands": (4, check_camera_bands, False),
     "power_button": (12, check_power_button, True),
+    "power_battery": (12, check_power_battery, False),
 }
+
+# Programs that run another one's stick.
+STICK_OF = {"power_battery": "power_button"}
 
 
 def run_program(args):
     checks = Checks()
-    scratch, stick = build(args, args.program)
+    scratch, stick = build(args, STICK_OF.get(args.program, args.program), args.program)
     seconds, checker, logged = PROGRAMS[args.program]
     joint_log = os.path.join(scratch, "joints.csv") if logged else None
     if args.program == "power_button":
         emu = run_power_button(args, stick, joint_log, checks)
+    elif args.program == "power_battery":
+        emu = run_power_battery(args, stick, joint_log, checks)
     else:
         emu = Emulator(args, stick, seconds, joint_log)
         code = emu.finish(seconds + 30)

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -61,7 +62,8 @@ const char* kUsage =
     "  objects as /MS/OPEN-R/MW/CONF/KLOPFDOG.CFG: the stick's own, with these lines added.\n"
     "  --trainer-stdin reads the trainer's hands from standard input, one a line: press SENSOR,\n"
     "  release SENSOR (head, back_front, back_middle, back_rear, chin, pause: the chest's pause\n"
-    "  button), hand_at_chest, hand_away, ball AHEAD_M, hide_ball. --seconds 0 (the default) runs\n"
+    "  button), hand_at_chest, hand_away, ball AHEAD_M, hide_ball, battery PERCENT (the battery's\n"
+    "  remaining capacity; under 15 % it reads as low). --seconds 0 (the default) runs\n"
     "  until interrupted (SIGINT, SIGTERM) or until an object calls OPENR::Shutdown; at the end\n"
     "  klopfdog's object prints the link's counts and the sensor-frame-to-command round trips,\n"
     "  and the emulator how late each 32 ms cycle started (median, p99, worst). --lie starts the\n"
@@ -207,6 +209,12 @@ void obey_trainer_line(sim::Trainer& hands, openr_host::Runtime& runtime, const 
   if (verb == "hand_away") return hands.remove_hand();
   if (verb == "hide_ball") return hands.hide_ball();
   if (verb == "ball" && !argument.empty()) return hands.show_ball_in_front(std::stod(argument));
+  if (verb == "battery") {  // the battery's remaining capacity, 0..100 %
+    char* end = nullptr;
+    const long percent = std::strtol(argument.c_str(), &end, 10);
+    if (!argument.empty() && *end == '\0' && percent >= 0 && percent <= 100)
+      return runtime.set_battery_percent(static_cast<int>(percent));
+  }
   if (!verb.empty())
     std::fprintf(stderr, "klopfdog ers7-emulator: unknown trainer line '%s'\n", line.c_str());
 }
