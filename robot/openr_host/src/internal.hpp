@@ -22,6 +22,9 @@ namespace openr_host {
 // OVirtualRobotAudioComm ends): SystemService, in openr_host/memory_stick.hpp.
 inline constexpr int kSystemServiceCount = static_cast<int>(SystemService::kCount);
 
+// A sensor vector entry's ODataType for a primitive (robot_design.cpp).
+ODataType sensor_data_type(const PrimitiveInfo& info);
+
 // Model Information for ERS-7 2.2's standard gains, the default gains (openr_api.cpp).
 std::array<JointGain, klopfdog::ers7::kJointCount> standard_gains();
 

@@ -104,6 +104,31 @@ const char* joint_locator(int joint) {
   return joint >= 0 && joint < klopfdog::ers7::kJointCount ? kDesign[joint].locator : nullptr;
 }
 
+// The type of a primitive's entry in the sensor vector, by the unit ODataFormats.h gives
+// each type and Model Information for ERS-7 chapter 3 each sensor: joints odataJOINT_VALUE,
+// the accelerometer odataACCELERATION (10^-6 m/s^2), the distance sensors odataLENGTH
+// (10^-6 m), the paw, chin and wireless switches odataSWITCH; the touch sensors' AD value
+// has no dimension.
+ODataType sensor_data_type(const PrimitiveInfo& info) {
+  if (info.kind == PrimitiveKind::kJoint) return odataJOINT_VALUE;
+  if (info.kind != PrimitiveKind::kSensor) return odataUNDEF;
+  switch (static_cast<SensorChannel>(info.index)) {
+    case SensorChannel::kAccelForward:
+    case SensorChannel::kAccelLeft:
+    case SensorChannel::kAccelUp: return odataACCELERATION;
+    case SensorChannel::kChestIr:
+    case SensorChannel::kHeadNearIr:
+    case SensorChannel::kHeadFarIr: return odataLENGTH;
+    case SensorChannel::kChin:
+    case SensorChannel::kPawLeftFront:
+    case SensorChannel::kPawRightFront:
+    case SensorChannel::kPawLeftBack:
+    case SensorChannel::kPawRightBack:
+    case SensorChannel::kWirelessSwitch: return odataSWITCH;
+    default: return odataNO_DIMENSION;
+  }
+}
+
 const char* ear_locator(int ear) {
   return ear >= 0 && ear < kEarCount ? kDesign[kFirstEar + ear].locator : nullptr;
 }

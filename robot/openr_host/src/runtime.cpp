@@ -119,7 +119,7 @@ OSensorFrameVectorData* new_sensor_vector(Impl& impl, MemoryRegionID* id, std::s
   vector->SetNumData(n);
   for (std::size_t i = 0; i < n; ++i) {
     OSensorFrameInfo* info = vector->GetInfo(static_cast<int>(i));
-    info->type = primitive_info(ids[i])->kind == PrimitiveKind::kJoint ? odataJOINT_VALUE : 0;
+    info->type = sensor_data_type(*primitive_info(ids[i]));
     info->primitiveID = ids[i];
     info->numFrames = klopfdog::ers7::kFramesPerUpdate;
     info->frameSize = sizeof(OSensorValue);
