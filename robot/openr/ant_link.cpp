@@ -25,6 +25,7 @@ AntLink::AntLink(LinkMailbox& mailbox)
       connected_(false),
       sending_(false),
       closing_(false),
+      camera_due_(false),
       session_lost_(false),
       config_(default_link_config()),
       state_(kAwaitHello),
@@ -174,9 +175,10 @@ void AntLink::on_send(ANTENVMSG m) {
     return;
   }
   /* What came while this send was out (a sensor frame among it, when a pong or a camera
-   * chunk went just before the pump) goes now, not with the next pump 32 ms later. The
-   * camera keeps to its pace: only pumps and receives send chunks. */
-  flush(false);
+   * chunk went just before the pump) goes now, not with the next pump 32 ms later; and the
+   * pump's camera chunks, if they are still due. The camera keeps to its pace: one budget
+   * of chunks per pump and per receive. */
+  flush(camera_due_);
 }
 
 void AntLink::on_close(ANTENVMSG m) {
@@ -330,7 +332,10 @@ void AntLink::pump() {
     LinkSensorFrame frame;
     while (mailbox_->take_sensor_frame(&frame)) stir(frame);
   }
-  flush();
+  /* The frame goes out on its own, the camera's chunks in the next send, once this one
+   * is done: downscaling and sealing an image's chunks is not in the frame's way. */
+  camera_due_ = true;
+  flush(false);
 }
 
 /* The joints' and accelerometer's noise: the nonce pool's entropy on a real dog. */
@@ -397,7 +402,10 @@ void AntLink::flush(bool camera) {
   int at = append_handshake(0);
   if (state_ == kEstablished) {
     at = append_session_frames(at);
-    if (camera) at = append_camera(at);
+    if (camera) {
+      at = append_camera(at);
+      camera_due_ = false;
+    }
   }
   if (at == 0) return;
   TCPEndpointSendMsg msg(endpoint_, send_buffer_, at);

@@ -5,10 +5,10 @@
  * fails a check is dropped and counted by reason; none ends the connection except a
  * wrong proof in the handshake.
  *
- * Each 32 ms pump() sends the sensor frame, health, action events, pongs and, within
- * a fixed byte budget, the next chunks of the camera image (downscaled as configured),
- * so the link never asks for more than about 2 Mbit/s. Buffers come from the stack at
- * start(); nothing is allocated after. C++98. */
+ * Each 32 ms pump() sends the sensor frame, health, action events, pongs and then, in a
+ * send of their own, within a fixed byte budget, the next chunks of the camera image
+ * (downscaled as configured), so the link never asks for more than about 2 Mbit/s. Buffers come from the
+ * stack at start(); nothing is allocated after. C++98. */
 #ifndef KLOPFDOG_ROBOT_OPENR_ANT_LINK_HPP
 #define KLOPFDOG_ROBOT_OPENR_ANT_LINK_HPP
 
@@ -127,6 +127,7 @@ class AntLink {
   bool connected_;
   bool sending_;
   bool closing_;
+  bool camera_due_; /* the pump's camera chunks wait for its sensor frame's send */
   bool session_lost_;
 
   LinkConfig config_;
