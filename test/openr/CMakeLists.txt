@@ -19,9 +19,17 @@ add_test(NAME openr.cxx98_sources
                  ${PROJECT_SOURCE_DIR}/robot/openr_host/include ${PROJECT_SOURCE_DIR}/robot/include
                  ${PROJECT_SOURCE_DIR}/robot/openr ${CMAKE_BINARY_DIR}/robot/openr/openr_stub ${openr_sources})
 set_property(TEST openr.cxx98_sources APPEND PROPERTY ENVIRONMENT KLOPFDOG_CXX98_EXTRA_INCLUDE=${PROJECT_SOURCE_DIR}/robot/protocol)
+# klopfdog's own stick (KLOPFBDY.BIN loaded from the build's openr-stick/): KlopfBody's lines
+# carry its name, its link figures come at DoStop, the emulator's cycle figures after them.
 add_test(NAME openr.emulator_cli
-         COMMAND $<TARGET_FILE:klopfdog> ers7-emulator --seconds 2 --port 0 --no-camera)
-set_tests_properties(openr.emulator_cli PROPERTIES PASS_REGULAR_EXPRESSION "listening on 127.0.0.1:[0-9]+.*cycles 6[0-9], start lateness")
+         COMMAND $<TARGET_FILE:klopfdog> ers7-emulator --seconds 2 --port 0 --no-camera --report-motion)
+set_tests_properties(openr.emulator_cli PROPERTIES PASS_REGULAR_EXPRESSION
+  "listening on 127.0.0.1:[0-9]+.*\\[KlopfBody\\] motion t_us=[0-9]+ action=stand walking=0 state=running.*\\[KlopfBody\\] link: sessions 0, bytes sent 0.*cycles 6[0-9], start lateness")
+# A stick that is not one is refused before anything runs.
+add_test(NAME openr.emulator_bad_stick
+         COMMAND $<TARGET_FILE:klopfdog> ers7-emulator --memory-stick ${CMAKE_CURRENT_SOURCE_DIR} --seconds 1)
+set_tests_properties(openr.emulator_bad_stick PROPERTIES LABELS openr
+  PASS_REGULAR_EXPRESSION "test/openr: no OPEN-R directory: not a memory stick")
 set_tests_properties(openr.cxx98_sources openr.emulator_cli PROPERTIES LABELS openr)
 
 # The host OPEN-R SDK (robot/openr_host/sdk): its tools alone, and robot/openr/Makefile run
