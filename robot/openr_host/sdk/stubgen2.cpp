@@ -365,8 +365,10 @@ int main(int argc, char** argv) {
   std::cout << "stubgen2: " << config.object << ": " << config.subjects.size() << " subject(s), "
             << config.observers.size() << " observer(s), " << config.extras.size() << " extra entr"
             << (config.extras.size() == 1 ? "y" : "ies") << "\n";
-  const bool ok = write("def.h", def_h(config)) && write("entry.h", entry_h(config)) &&
-                  write(config.object + "Stub.h", stub_h(config)) &&
-                  write(config.object + "Stub.cc", stub_cc(config));
+  // The stub's source first and the headers after it, so a Makefile whose headers depend on
+  // <Name>Stub.cc (the rule Sony's Makefiles write) sees them up to date on the next run.
+  const bool ok = write(config.object + "Stub.cc", stub_cc(config)) &&
+                  write(config.object + "Stub.h", stub_h(config)) && write("entry.h", entry_h(config)) &&
+                  write("def.h", def_h(config));
   return ok ? 0 : 1;
 }
