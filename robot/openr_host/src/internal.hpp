@@ -139,10 +139,11 @@ struct Impl {
   int power_observer_count = 0;
   OPowerStatus last_power;  // as last compared for the observers
   bool shutdown_requested = false;
-  std::array<int, 128> speaker_mix{};            // one 8 ms frame at 16 kHz
-  std::array<Connection*, 16> completed{};       // effector buffers that ended with a cycle's last frame
+  std::array<int, 128> speaker_mix{};       // one 8 ms frame at 16 kHz
+  std::array<Connection*, 16> completed{};  // effector buffers that ended with a cycle's last frame
   std::array<double, klopfdog::ers7::kJointCount + kEarCount> log_angles{};
-  std::array<bool, klopfdog::ers7::kJointCount> joint_opened{};  // OpenPrimitive'd (oprimitiveID_UNDEF's joints)
+  std::array<bool, klopfdog::ers7::kJointCount>
+      joint_opened{};  // OpenPrimitive'd (oprimitiveID_UNDEF's joints)
   std::array<JointGain, klopfdog::ers7::kJointCount> default_gain = standard_gains();
   unsigned sync_keys = 0;  // NewSyncKey's keys in use, a bit each
   OBootCondition boot_condition;

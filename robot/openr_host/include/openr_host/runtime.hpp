@@ -87,7 +87,7 @@ class Runtime {
   const std::vector<Call>& calls() const { return calls_; }
   const PowerState& power() const { return power_; }
   std::int64_t cycles() const { return cycle_; }
-  std::int64_t frames() const;  // 8 ms frames played
+  std::int64_t frames() const;                                      // 8 ms frames played
   long sensor_frames_withheld() const { return sensor_withheld_; }  // no AssertReady: nothing sent
   long effector_underruns() const { return effector_underruns_; }   // nothing queued to play
   int bound_port(int robot_port) const;  // where an endpoint that asked for robot_port listens; -1 if none
