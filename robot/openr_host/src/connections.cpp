@@ -16,6 +16,7 @@
 #include <OPENR/ObjcommEvent.h>
 
 #include <cstring>
+#include <vector>
 
 #include "internal.hpp"
 
@@ -148,9 +149,14 @@ using openr_host::for_subject;
 
 // ---- OSubject ----
 
-OSubject::OSubject() : myID_(), maxBufferSize_(DEFAULT_MAX_BUFFER_SIZE), notifyUnitSize_(1) {}
+OSubject::OSubject() : myID_(), maxBufferSize_(DEFAULT_MAX_BUFFER_SIZE), notifyUnitSize_(1) {
+  if (openr_host::Impl* impl = openr_host::impl_or_null()) impl->live_subjects.push_back(this);
+}
 
-OSubject::~OSubject() { ClearBuffer(); }
+OSubject::~OSubject() {
+  ClearBuffer();
+  if (openr_host::Impl* impl = openr_host::impl_or_null()) std::erase(impl->live_subjects, this);
+}
 
 OStatus OSubject::SetReadyEntry(const OServiceEntry& readyEntry) {
   SetID(readyEntry);
@@ -315,9 +321,13 @@ int OSubject::IsAllReady() const {
 
 // ---- OObserver ----
 
-OObserver::OObserver() : myID_(), d_skip_(0), d_min_(1), d_max_(1) {}
+OObserver::OObserver() : myID_(), d_skip_(0), d_min_(1), d_max_(1) {
+  if (openr_host::Impl* impl = openr_host::impl_or_null()) impl->live_observers.push_back(this);
+}
 
-OObserver::~OObserver() {}
+OObserver::~OObserver() {
+  if (openr_host::Impl* impl = openr_host::impl_or_null()) std::erase(impl->live_observers, this);
+}
 
 OStatus OObserver::SetNotifyEntry(const OServiceEntry& entry) {
   SetObserverID(entry);

@@ -112,6 +112,10 @@ struct Impl {
   // Messages between objects: queued while objects run, delivered by dispatch_messages.
   std::vector<Message> messages, delivering;
   int calling = -1;  // the object the runtime is calling into (-1: none), for the log's prefix
+  // Every OSubject and OObserver alive. The SDK's DELETE_ALL_SUBJECT_AND_OBSERVER deletes
+  // nothing (Aperios frees an object's memory with it), so destroy() deletes what is left.
+  std::vector<OSubject*> live_subjects;
+  std::vector<OObserver*> live_observers;
   // The connections at each system service, in CONNECT.CFG's order.
   std::array<std::vector<Connection*>, kSystemServiceCount> system;
   std::vector<Connection*>& at(SystemService service) { return system[static_cast<std::size_t>(service)]; }

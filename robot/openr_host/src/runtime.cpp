@@ -251,6 +251,9 @@ void Runtime::destroy() {
     delete impl.objects[o].object;
     impl.objects[o].object = nullptr;
   }
+  // What the objects made with NEW_ALL_SUBJECT_AND_OBSERVER and did not delete themselves.
+  for (const std::vector<OSubject*> left = impl.live_subjects; OSubject * subject : left) delete subject;
+  for (const std::vector<OObserver*> left = impl.live_observers; OObserver * observer : left) delete observer;
 }
 
 int Runtime::bound_port(int robot_port) const {
