@@ -38,8 +38,8 @@ target_link_libraries(klopfdog-body PRIVATE klopfdog_ers7_link)
 klopfdog_command(ers7-emulator ers7_emulator/main.cpp)
 # The emulator loads klopfdog's own memory stick (robot/openr: its Makefile through the host SDK)
 # unless given another; it links the runtime the objects' .BIN files run on, not the objects.
-target_link_libraries(klopfdog-ers7-emulator PRIVATE klopfdog_openr_host klopfdog_sim_openr_port klopfdog_protocol
-                                                     klopfdog_cli)
+target_link_libraries(klopfdog-ers7-emulator PRIVATE klopfdog_openr_host klopfdog_sim_openr_port klopfdog_sim_body
+                                                     klopfdog_protocol klopfdog_cli klopfdog::opencv)
 target_compile_definitions(klopfdog-ers7-emulator PRIVATE KLOPFDOG_OPENR_STICK="${KLOPFDOG_OPENR_STICK}")
 add_dependencies(klopfdog-ers7-emulator openr-stick)
 

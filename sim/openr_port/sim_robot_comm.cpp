@@ -163,4 +163,20 @@ bool SimRobotComm::capture(OFbkImageVectorData& image, std::uint16_t) {
   return true;
 }
 
+// Both lists follow Model Information's appendix A.1, so the LEDs map one to one.
+DogLights SimRobotComm::lights() const {
+  static_assert(DogLights::kLeds == openr_host::kLedCount);
+  DogLights lights;
+  for (int i = 0; i < DogLights::kLeds; ++i) {
+    lights.intensity[static_cast<std::size_t>(i)] = effector_.led[static_cast<std::size_t>(i)];
+    lights.mode[static_cast<std::size_t>(i)] =
+        effector_.led_mode[static_cast<std::size_t>(i)] == oled3_MODE_B ? 1 : 0;
+  }
+  for (int ear = 0; ear < openr_host::kEarCount; ++ear) {
+    lights.ear_rad[static_cast<std::size_t>(ear)] =
+        effector_.ear[static_cast<std::size_t>(ear)] == ojoint4_STATE1 ? openr_host::kEarUpRad : 0.0;
+  }
+  return lights;
+}
+
 }  // namespace klopfdog::sim

@@ -527,4 +527,26 @@ TEST(OpenrSemantics, TheThirdPersonViewShowsLitLeds) {
   EXPECT_GT(red_pixels(lights), 3);
 }
 
+// What an OPEN-R program lights and raises on the simulated dog reaches the view
+// (ers7-emulator --png-dir): the port's lights follow the last frame it played.
+TEST(OpenrSemantics, TheSimulatedDogsLightsAreTheLastPlayedFrames) {
+  sim::DogWorld world(sim::DogWorldConfig{});
+  sim::SimRobotComm port(world, {false});
+  EffectorFrame frame;
+  frame.led[24] = 200;  // the rear back light (colour)
+  frame.led[8] = 120;   // a face light, in mode B
+  frame.led_mode[8] = oled3_MODE_B;
+  frame.ear[1] = ojoint4_STATE1;
+  alignas(OSensorFrameVectorData) unsigned char storage[sizeof(OSensorFrameVectorData)] = {};
+  auto& no_sensors = *reinterpret_cast<OSensorFrameVectorData*>(storage);  // numData 0: nothing to write
+  port.play_frame(frame, PowerState{}, no_sensors, 0);
+  const sim::DogLights lights = port.lights();
+  EXPECT_EQ(lights.intensity[24], 200);
+  EXPECT_EQ(lights.intensity[8], 120);
+  EXPECT_EQ(lights.mode[8], 1);
+  EXPECT_EQ(lights.intensity[0], 0);
+  EXPECT_EQ(lights.ear_rad[0], 0.0);
+  EXPECT_EQ(lights.ear_rad[1], openr_host::kEarUpRad);
+}
+
 }  // namespace

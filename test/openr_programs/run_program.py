@@ -557,12 +557,27 @@ def run_program(args):
     elif args.program == "power_battery":
         emu = run_power_battery(args, stick, joint_log, checks)
     else:
-        emu = Emulator(args, stick, seconds, joint_log)
+        # led_ear also has the third-person pictures (--png-dir) drawn with its LEDs and ears.
+        views = os.path.join(scratch, "views") if args.program == "led_ear" else None
+        extra = ["--png-dir", views, "--png-every", "1"] if views else []
+        emu = Emulator(args, stick, seconds, joint_log, extra)
         code = emu.finish(seconds + 30)
         checks.check(code == 0, "the emulator ran the stick for %d s and exited 0 (exit %s)" % (seconds, code))
+        if views:
+            check_views(checks, views, seconds)
     log = read_joint_log(checks, joint_log) if logged else None
     checker(checks, emu, log)
     return checks
+
+
+def check_views(checks, views, seconds):
+    pictures = sorted(os.listdir(views)) if os.path.isdir(views) else []
+    checks.check(len(pictures) >= seconds, "--png-dir saved a view a second (%d in %d s)" % (len(pictures), seconds))
+    for name in pictures:
+        with open(os.path.join(views, name), "rb") as f:
+            data = f.read()
+        checks.check(name.startswith("view-") and data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 2000,
+                     "%s is a PNG picture (%d bytes)" % (name, len(data)))
 
 
 # ---- bad sticks: objcomm's stick, spoilt one way each ----

@@ -19,17 +19,21 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include "cli.hpp"
 #include "klopfdog/robot/motion.hpp"
 #include "klopfdog/sim/sim_robot_comm.hpp"
+#include "klopfdog/sim/views.hpp"
 #include "openr_host/memory_stick.hpp"
 #include "openr_host/recorders.hpp"
 #include "openr_host/runtime.hpp"
@@ -47,6 +51,7 @@ const char* kUsage =
     "usage: klopfdog ers7-emulator [--memory-stick DIR] [--seconds S] [--port P] [--lie] [--no-camera]\n"
     "                              [--ball AHEAD_M] [--key-file F] [--camera-fps N] [--camera-scale 1|2|4]\n"
     "                              [--trainer-stdin] [--report-motion] [--joint-log F] [--speaker-wav F]\n"
+    "                              [--png-dir DIR] [--png-every S]\n"
     "  Runs a memory stick's OPEN-R objects against the simulated ERS-7 in real time: the objects\n"
     "  DIR/OPEN-R/MW/CONF/OBJECT.CFG lists (.BIN files made by the host SDK's mkbin, gzipped or\n"
     "  not), wired as its CONNECT.CFG says; files the objects open under /MS/ are read from DIR.\n"
@@ -73,7 +78,9 @@ const char* kUsage =
     "  clock (us), for tests that time the watchdog.\n"
     "  --joint-log FILE.csv writes the dog's joint angles (radians), a row per 8 ms frame, a column\n"
     "  per joint named by its OPEN-R locator; --speaker-wav FILE.wav what the objects play on the\n"
-    "  speaker (16 kHz, 16 bit, mono). Both appear when the run ends.\n";
+    "  speaker (16 kHz, 16 bit, mono). Both appear when the run ends.\n"
+    "  --png-dir DIR saves a third-person view of the dog, its LEDs and ears as the objects set\n"
+    "  them, every --png-every seconds of the dog's time (default 1), as DIR/view-SECONDS.png.\n";
 
 struct Options {
   std::string memory_stick = KLOPFDOG_OPENR_STICK;
@@ -87,6 +94,8 @@ struct Options {
   bool trainer_stdin = false;
   bool report_motion = false;
   std::string joint_log, speaker_wav;  // "": none
+  std::string png_dir;                 // "": no pictures
+  double png_every = 1.0;
 };
 
 volatile std::sig_atomic_t stop_requested = 0;
@@ -107,6 +116,10 @@ Options parse(cli::Arguments& args) {
   o.report_motion = args.flag("report-motion");
   o.joint_log = args.option("joint-log", "");
   o.speaker_wav = args.option("speaker-wav", "");
+  o.png_dir = args.option("png-dir", "");
+  o.png_every = std::stod(args.option("png-every", "1"));
+  if (!(o.png_every >= 0.032 && o.png_every <= 3600))
+    throw cli::UsageError("--png-every must be from 0.032 to 3600");
   if (!o.camera_fps.empty()) {
     const int fps = std::stoi(o.camera_fps);
     if (fps < 0 || fps > ers7::kCameraFps) throw cli::UsageError("--camera-fps must be 0..30");
@@ -241,6 +254,28 @@ struct Prepared {
   std::unique_ptr<LinkConfigOverlay> overlay;
 };
 
+// Third-person pictures of the dog with what the objects lit, on the dog's clock.
+class ViewRecorder {
+ public:
+  ViewRecorder(std::string dir, double every_s) : dir_(std::move(dir)), every_s_(every_s) {
+    std::filesystem::create_directories(dir_);
+  }
+  void update(sim::DogWorld& world, const sim::SimRobotComm& port) {
+    if (world.time_s() + 1e-9 < next_s_) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "/view-%07.3f.png", world.time_s());
+    if (!cv::imwrite(dir_ + name, outside_.render(sim::third_person_scene(world, port.lights()))))
+      throw std::runtime_error("cannot write " + dir_ + name);
+    next_s_ += every_s_;
+  }
+
+ private:
+  std::string dir_;
+  double every_s_;
+  double next_s_ = 0.0;
+  sim::CameraRenderer outside_{cv::Size{416, 320}};
+};
+
 int run(Prepared& prepared) {
   const Options& o = prepared.options;
   const openr_host::MemoryStick& stick = *prepared.stick;
@@ -261,6 +296,8 @@ int run(Prepared& prepared) {
     runtime.set_joint_log((joint_log = std::make_unique<openr_host::JointLog>(o.joint_log)).get());
   if (!o.speaker_wav.empty())
     runtime.set_speaker_wav((speaker_wav = std::make_unique<openr_host::SpeakerWav>(o.speaker_wav)).get());
+  std::unique_ptr<ViewRecorder> views;
+  if (!o.png_dir.empty()) views = std::make_unique<ViewRecorder>(o.png_dir, o.png_every);
   runtime.boot();
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
@@ -281,6 +318,7 @@ int run(Prepared& prepared) {
     const double late = std::chrono::duration<double, std::milli>(Clock::now() - next).count();
     if (lateness_ms.size() < lateness_ms.capacity()) lateness_ms.push_back(std::max(0.0, late));
     runtime.cycle();
+    if (views) views->update(world, port);
     next += period;
     // Serve the network while waiting for the next cycle.
     for (auto left = next - Clock::now(); left > std::chrono::milliseconds(1); left = next - Clock::now()) {

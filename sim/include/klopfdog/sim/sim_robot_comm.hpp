@@ -13,6 +13,7 @@
 
 #include "klopfdog/sim/camera.hpp"
 #include "klopfdog/sim/dog_world.hpp"
+#include "klopfdog/sim/views.hpp"
 #include "openr_host/virtual_robot_comm.hpp"
 
 namespace klopfdog::sim {
@@ -34,6 +35,7 @@ class SimRobotComm final : public openr_host::OVirtualRobotComm {
 
   // The ears and LEDs as last played, for the views.
   const openr_host::EffectorFrame& effector() const { return effector_; }
+  DogLights lights() const;
 
   // What the servos were last told (radians): for tests.
   const JointAngles& targets() const { return targets_; }
