@@ -5,23 +5,11 @@
 #include <cmath>
 #include <vector>
 
+// The PC's side first, then the dog's (the SDK's headers).
 #include "../ers7/robot_client.hpp"
-// <netinet/in.h> (robot_client.hpp, the PC's side) and the SDK's <Internet.h> (KlopfBody's
-// side, below) both name the IP protocols, the SDK with plain macros of the same numbers.
-#undef IPPROTO_IP
-#undef IPPROTO_ICMP
-#undef IPPROTO_IGMP
-#undef IPPROTO_GGP
-#undef IPPROTO_TCP
-#undef IPPROTO_EGP
-#undef IPPROTO_PUP
-#undef IPPROTO_UDP
-#undef IPPROTO_IDP
-#undef IPPROTO_TP
-#undef IPPROTO_EON
-#undef IPPROTO_ENCAP
-#undef IPPROTO_RAW
-#undef IPPROTO_MAX
+
+#include "../support/sdk_after_sockets.hpp"
+
 #include "emulated_dog.hpp"
 #include "klopfdog/sim/sim_body.hpp"
 

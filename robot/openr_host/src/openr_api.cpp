@@ -295,6 +295,21 @@ Vector* new_vector(std::size_t elements, std::size_t info_size, std::size_t data
   return vector;
 }
 
+// A vector of `elements` entries of one kind of frame (command or sensor): each entry's
+// info says where its data lies, one fixed-size data block after another.
+template <typename Vector, typename Info, typename Data, typename Frame>
+Vector* new_frame_vector(std::size_t elements, ODataType type, MemoryRegionID* memID) {
+  auto* vector = new_vector<Vector>(elements, sizeof(Info), sizeof(Data), type, memID);
+  const std::size_t info_bytes = sizeof(ODataVectorInfo) + elements * sizeof(Info);
+  for (std::size_t i = 0; i < elements; ++i) {
+    Info* info = vector->GetInfo(static_cast<int>(i));
+    info->frameSize = sizeof(Frame);
+    info->dataOffset = info_bytes + i * sizeof(Data);
+    info->dataSize = sizeof(Data);
+  }
+  return vector;
+}
+
 }  // namespace
 
 namespace OPENR {
@@ -320,16 +335,8 @@ OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest, void*, siz
 }
 
 OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID, OCommandVectorData** baseAddr) {
-  auto* vector = new_vector<OCommandVectorData>(numCommands, sizeof(OCommandInfo), sizeof(OCommandData),
-                                                odataCOMMAND_VECTOR, memID);
-  const std::size_t info_bytes = sizeof(ODataVectorInfo) + numCommands * sizeof(OCommandInfo);
-  for (std::size_t i = 0; i < numCommands; ++i) {
-    OCommandInfo* info = vector->GetInfo(static_cast<int>(i));
-    info->frameSize = sizeof(OCommandValue);
-    info->dataOffset = info_bytes + i * sizeof(OCommandData);
-    info->dataSize = sizeof(OCommandData);
-  }
-  *baseAddr = vector;
+  *baseAddr = new_frame_vector<OCommandVectorData, OCommandInfo, OCommandData, OCommandValue>(
+      numCommands, odataCOMMAND_VECTOR, memID);
   return oSUCCESS;
 }
 
@@ -660,16 +667,8 @@ OStatus IsMWInfoRequired(MWIID, bool* required) {
 // The SDK says not to use these; the system object makes its own vectors.
 OStatus NewSensorFrameVectorData(size_t numSensors, MemoryRegionID* memID,
                                  OSensorFrameVectorData** baseAddr) {
-  auto* vector = new_vector<OSensorFrameVectorData>(
-      numSensors, sizeof(OSensorFrameInfo), sizeof(OSensorFrameData), odataSENSOR_FRAME_VECTOR, memID);
-  const std::size_t info_bytes = sizeof(ODataVectorInfo) + numSensors * sizeof(OSensorFrameInfo);
-  for (std::size_t i = 0; i < numSensors; ++i) {
-    OSensorFrameInfo* info = vector->GetInfo(static_cast<int>(i));
-    info->frameSize = sizeof(OSensorValue);
-    info->dataOffset = info_bytes + i * sizeof(OSensorFrameData);
-    info->dataSize = sizeof(OSensorFrameData);
-  }
-  *baseAddr = vector;
+  *baseAddr = new_frame_vector<OSensorFrameVectorData, OSensorFrameInfo, OSensorFrameData, OSensorValue>(
+      numSensors, odataSENSOR_FRAME_VECTOR, memID);
   return oSUCCESS;
 }
 
