@@ -116,6 +116,8 @@ struct Impl {
   // nothing (Aperios frees an object's memory with it), so destroy() deletes what is left.
   std::vector<OSubject*> live_subjects;
   std::vector<OObserver*> live_observers;
+  // Every RCRegion alive that was made while the runtime ran (sdk_classes.cpp).
+  std::vector<RCRegion*> live_regions;
   // The connections at each system service, in CONNECT.CFG's order.
   std::array<std::vector<Connection*>, kSystemServiceCount> system;
   std::vector<Connection*>& at(SystemService service) { return system[static_cast<std::size_t>(service)]; }

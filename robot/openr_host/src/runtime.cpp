@@ -56,6 +56,7 @@ Runtime::Runtime(RuntimeConfig config, OVirtualRobotComm& robot)
   g_current = this;
   calls_.reserve(config_.call_log_capacity);
   impl_->objects.reserve(8);
+  impl_->live_regions.reserve(256);  // regions are made at start-up; a frame adds none
 }
 
 Runtime::~Runtime() {
@@ -73,6 +74,12 @@ Runtime::~Runtime() {
       connection->queue[static_cast<std::size_t>(i)]->RemoveReference();
     for (int i = 0; i < connection->buffered; ++i)
       connection->buffer[static_cast<std::size_t>(i)]->RemoveReference();
+  }
+  if (impl_->mic.region != nullptr) impl_->mic.region->RemoveReference();
+  impl_->mic.region = nullptr;
+  // Regions the objects kept to the end go with the runtime, as Aperios frees them.
+  for (const std::vector<RCRegion*> left = impl_->live_regions; RCRegion * region : left) {
+    for (int n = std::max(1, region->NumberOfReference()); n > 0; --n) region->RemoveReference();
   }
   g_current = nullptr;
 }

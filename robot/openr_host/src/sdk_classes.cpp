@@ -13,6 +13,9 @@
 
 #include <cstring>
 #include <new>
+#include <vector>
+
+#include "internal.hpp"
 
 // ---- RCRegion ----
 // On the host every region is ordinary memory: a region of its own (new RCRegion(size))
@@ -55,8 +58,19 @@ RCRegion::RegionType RCRegion::GetType() const { return status_; }
 void RCRegion::SetSize(size_t size) { size_ = size; }
 bool RCRegion::IsOwner() const { return status_ == SELF_ALLOCATED; }
 
-void* RCRegion::operator new(size_t size) { return ::operator new(size); }
-void RCRegion::operator delete(void* ptr, size_t) { ::operator delete(ptr); }
+// Regions made while a runtime runs are tracked: an object may keep its regions to the end
+// (Aperios frees an object's memory with it), so the runtime releases what is left.
+void* RCRegion::operator new(size_t size) {
+  void* p = ::operator new(size);
+  if (openr_host::Runtime* runtime = openr_host::Runtime::current())
+    runtime->impl().live_regions.push_back(static_cast<RCRegion*>(p));
+  return p;
+}
+void RCRegion::operator delete(void* ptr, size_t) {
+  if (openr_host::Runtime* runtime = openr_host::Runtime::current())
+    std::erase(runtime->impl().live_regions, static_cast<RCRegion*>(ptr));
+  ::operator delete(ptr);
+}
 
 // ---- OShmPtrBase ----
 // Holds one reference on its region while it points at one.
