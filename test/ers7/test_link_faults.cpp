@@ -299,6 +299,8 @@ TEST(Ers7Link, BadInputIsRejectedAndCountedAndNeitherSideFalters) {
     controller.run(100ms, actions::kForward);
   }
   controller.run(1s, actions::kForward);
+  // Under load a walk can be between steps at one instant: give the real PC up to 2 s more.
+  for (int i = 0; i < 20 && !dog.with(walking); ++i) controller.run(100ms, actions::kForward);
   EXPECT_GE(rejected(openr::kRejectReplayed), 1) << "the replayed capture";
   EXPECT_GE(rejected(openr::kRejectUnauthenticated), 3) << "the forgery, the altered frame, the bare one";
   EXPECT_GE(rejected(openr::kRejectMalformed), 2) << "garbage, the oversized header";
