@@ -197,6 +197,32 @@ const char* validate(const lcmt_brain_installed& m) noexcept {
   return m.accepted ? check_phase_action(m.phase, m.action) : nullptr;
 }
 
+const char* validate(const lcmt_sensor_sample& m) noexcept { return validate_sample(m); }
+
+const char* validate(const lcmt_link_health& m) noexcept {
+  if (m.schema_version != lcmt_link_health::SCHEMA_VERSION) return "unknown schema_version";
+  if (m.utime < 0) return "negative utime";
+  if (m.robot.empty() || m.robot.size() > kTextCapacity) return "robot empty or too long";
+  if (m.state < lcmt_link_health::STATE_CONNECTING || m.state > lcmt_link_health::STATE_DOWN)
+    return "unknown state";
+  for (const double ms : {m.round_trip_ms, m.round_trip_mean_ms}) {
+    if (!std::isfinite(ms) || (ms < 0.0 && ms != -1.0)) return "round trip neither -1 nor >= 0 ms";
+  }
+  for (const auto count : {m.frames_received, m.frames_lost, m.sensor_frames, m.camera_images, m.connects,
+                           m.reconnects, m.rejected, m.robot_rejected}) {
+    if (count < 0) return "negative counter";
+  }
+  if (!std::isfinite(m.receive_bytes_per_s) || m.receive_bytes_per_s < 0.0)
+    return "negative or non-finite rate";
+  if (m.battery_percent < -1 || m.battery_percent > 100) return "battery_percent not in -1..100";
+  if (!std::isfinite(m.temperature_c)) return "non-finite temperature";
+  for (const auto flag : {m.battery_low, m.over_temperature, m.paused, m.fallen}) {
+    if (!is_boolean(flag)) return "a flag is not a boolean";
+  }
+  if (m.text.size() > kTextCapacity) return "text too long";
+  return nullptr;
+}
+
 namespace {
 
 void reserve_name(std::string& name) { name.reserve(kNameCapacity); }
@@ -280,6 +306,19 @@ void prepare(lcmt_brain_installed& m) {
   m.after_frame_number = -1;
   for (auto* name : {&m.set, &m.action}) name->reserve(kNameCapacity);
   for (auto* text : {&m.reason, &m.config, &m.us}) text->reserve(kTextCapacity);
+}
+
+void prepare(lcmt_sensor_sample& m) { m = lcmt_sensor_sample{}; }
+
+void prepare(lcmt_link_health& m) {
+  m = lcmt_link_health{};
+  m.schema_version = lcmt_link_health::SCHEMA_VERSION;
+  m.robot.reserve(kTextCapacity);
+  m.text.reserve(kTextCapacity);
+  m.round_trip_ms = -1.0;
+  m.round_trip_mean_ms = -1.0;
+  m.battery_percent = -1;
+  m.temperature_c = -1.0;
 }
 
 }  // namespace klopfdog::bridge

@@ -236,6 +236,124 @@ TEST(BridgeMessages, InboxCountsAndDropsEveryKindOfBadMessage) {
   EXPECT_GE(c.invalid, 1);
 }
 
+// Writes a big-endian integer of `width` bytes at `at`, as LCM encodes it.
+void put_big_endian(std::vector<std::uint8_t>& bytes, std::size_t at, std::int64_t value, int width) {
+  for (int i = width - 1; i >= 0; --i, value >>= 8) bytes[at + static_cast<std::size_t>(i)] = value & 0xFF;
+}
+
+template <class Message>
+bridge::Verdict verdict(const std::vector<std::uint8_t>& bytes) {
+  Message decoded;
+  bridge::prepare(decoded);
+  const char* problem = nullptr;
+  return bridge::decode_checked(bytes.data(), bytes.size(), decoded, problem);
+}
+
+// The walk that checks lengths before decoding covers exactly what each type encodes.
+template <class Message>
+void expect_walk_covers(const Message& message) {
+  const auto bytes = encoded(message);
+  std::size_t walked = 0;
+  EXPECT_EQ(bridge::wire_shape<Message>(bytes.data(), bytes.size(), &walked), bridge::WireShape::kFits)
+      << Message::getTypeName();
+  EXPECT_EQ(walked, bytes.size()) << Message::getTypeName() << ": wire_check.hpp's walk is not the schema's";
+}
+
+TEST(BridgeMessages, TheLengthWalkMatchesEveryType) {
+  lcmt_sensor_sample sample;
+  bridge::prepare(sample);
+  expect_walk_covers(sample);
+  expect_walk_covers(test::make_frame(1, 2));
+  lcmt_action_command command;
+  bridge::prepare(command);
+  expect_walk_covers(command);
+  lcmt_action_event event;
+  bridge::prepare(event);
+  expect_walk_covers(event);
+  lcmt_stimulus_event stimulus_event;
+  bridge::prepare(stimulus_event);
+  stimulus_event.input = "chin";
+  expect_walk_covers(stimulus_event);
+  lcmt_trainer_command trainer;
+  bridge::prepare(trainer);
+  trainer.note = "a note";
+  expect_walk_covers(trainer);
+  lcmt_heartbeat heartbeat;
+  bridge::prepare(heartbeat);
+  heartbeat.process = "brain";
+  expect_walk_covers(heartbeat);
+  lcmt_link_health link;
+  bridge::prepare(link);
+  link.robot = "192.168.1.20:54321";
+  expect_walk_covers(link);
+  expect_walk_covers(brain_state());
+  lcmt_brain_select select;
+  bridge::prepare(select);
+  select.set = "natural";
+  expect_walk_covers(select);
+  lcmt_brain_installed installed;
+  bridge::prepare(installed);
+  installed.set = "natural";
+  installed.us = "head+chin";
+  expect_walk_covers(installed);
+}
+
+TEST(BridgeMessages, SampleAndLinkHealthValidate) {
+  lcmt_sensor_sample sample = test::make_frame(0, 0).samples[0];
+  EXPECT_EQ(verdict<lcmt_sensor_sample>(encoded(sample)), bridge::Verdict::kAccepted);
+  sample.chin = 2;
+  EXPECT_EQ(verdict<lcmt_sensor_sample>(encoded(sample)), bridge::Verdict::kInvalid);
+
+  lcmt_link_health link;
+  bridge::prepare(link);
+  link.robot = "aibo:54321";
+  EXPECT_EQ(verdict<lcmt_link_health>(encoded(link)), bridge::Verdict::kAccepted);
+  link.battery_percent = 101;
+  EXPECT_EQ(verdict<lcmt_link_health>(encoded(link)), bridge::Verdict::kInvalid);
+  link.battery_percent = 50;
+  link.round_trip_ms = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(verdict<lcmt_link_health>(encoded(link)), bridge::Verdict::kInvalid);
+}
+
+// String lengths of 0, -1 and INT32_MIN: LCM's decode hands length - 1 to
+// std::string (which throws, or for INT32_MIN overflows an int first). Each is
+// refused as corrupt before decoding.
+TEST(BridgeMessages, ImpossibleStringLengthsAreCorruptBeforeDecoding) {
+  lcmt_heartbeat heartbeat;
+  bridge::prepare(heartbeat);
+  heartbeat.process = "body";
+  const auto good = encoded(heartbeat);
+  ASSERT_EQ(verdict<lcmt_heartbeat>(good), bridge::Verdict::kAccepted);
+  const std::size_t process_length_at = 8 + 8 + 4;
+  for (const std::int64_t length : {0LL, -1LL, -2147483648LL, 2147483647LL}) {
+    auto corrupt = good;
+    put_big_endian(corrupt, process_length_at, length, 4);
+    std::size_t walked = 0;
+    EXPECT_EQ(bridge::wire_shape<lcmt_heartbeat>(corrupt.data(), corrupt.size(), &walked),
+              bridge::WireShape::kCorrupt)
+        << length;
+    EXPECT_EQ(verdict<lcmt_heartbeat>(corrupt), bridge::Verdict::kTruncated) << length;
+  }
+}
+
+// A brain state's array counts: negative ones made std::vector throw, large ones
+// allocated up to 32767 strings before the bytes behind them were counted.
+TEST(BridgeMessages, BrainStateArrayCountsAreBoundedBeforeDecoding) {
+  const auto good = encoded(brain_state());
+  const std::size_t num_inputs_at = 8 + 8 + 4 + 8 + 8 + (4 + 10) + 1;  // after "klopf1988\0" and restarted
+  ASSERT_EQ(good[num_inputs_at + 1], 2);
+  auto negative = good;
+  put_big_endian(negative, num_inputs_at, -1, 2);
+  EXPECT_EQ(verdict<lcmt_brain_state>(negative), bridge::Verdict::kTruncated);
+  auto huge = good;
+  put_big_endian(huge, num_inputs_at, 32767, 2);
+  EXPECT_EQ(bridge::wire_shape<lcmt_brain_state>(huge.data(), huge.size()), bridge::WireShape::kOverCapacity);
+  EXPECT_EQ(verdict<lcmt_brain_state>(huge), bridge::Verdict::kInvalid);
+  auto one_more = good;
+  put_big_endian(one_more, num_inputs_at, 3, 2);  // the bytes of a third name are not there
+  EXPECT_EQ(verdict<lcmt_brain_state>(one_more), bridge::Verdict::kTruncated);
+}
+
 TEST(BridgeChannels, DogPrefixesEveryChannel) {
   const bridge::Channels plain;
   EXPECT_EQ(plain.sensor_frame, "SENSOR_FRAME");

@@ -10,11 +10,13 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <new>
 #include <string>
 
 #include "klopfdog/bridge/rate_limited_log.hpp"
 #include "klopfdog/bridge/transport.hpp"
 #include "klopfdog/bridge/validate.hpp"
+#include "klopfdog/bridge/wire_check.hpp"
 
 namespace klopfdog::bridge {
 
@@ -57,10 +59,19 @@ Verdict decode_checked(const void* data, std::size_t size, Message& message, con
     problem = "wrong type (fingerprint)";
     return Verdict::kWrongType;
   }
+  switch (wire_shape<Message>(data, size)) {
+    case WireShape::kFits: break;
+    case WireShape::kCorrupt:
+      problem = "truncated or corrupt";
+      return Verdict::kTruncated;
+    case WireShape::kOverCapacity:
+      problem = "array longer than any brain has";
+      return Verdict::kInvalid;
+  }
   int used = -1;
   try {
     used = message.decode(data, 0, static_cast<int>(size));
-  } catch (...) {  // a corrupt string or array length makes std::string/vector throw
+  } catch (const std::bad_alloc&) {  // every length is checked; only memory can run out, by a bounded amount
     used = -1;
   }
   if (used < 0) {

@@ -12,7 +12,9 @@
 #include "klopfdog/lcmt_brain_select.hpp"
 #include "klopfdog/lcmt_brain_state.hpp"
 #include "klopfdog/lcmt_heartbeat.hpp"
+#include "klopfdog/lcmt_link_health.hpp"
 #include "klopfdog/lcmt_sensor_frame.hpp"
+#include "klopfdog/lcmt_sensor_sample.hpp"
 #include "klopfdog/lcmt_stimulus_event.hpp"
 #include "klopfdog/lcmt_trainer_command.hpp"
 
@@ -62,6 +64,15 @@ template <>
 struct MaxBytes<lcmt_brain_installed> {
   static constexpr std::size_t value = 1024;
 };
+// Never published alone; checked here as the part of a sensor frame it is (221 bytes).
+template <>
+struct MaxBytes<lcmt_sensor_sample> {
+  static constexpr std::size_t value = 256;
+};
+template <>
+struct MaxBytes<lcmt_link_health> {
+  static constexpr std::size_t value = 1024;
+};
 
 const char* validate(const lcmt_sensor_frame& message) noexcept;
 const char* validate(const lcmt_action_command& message) noexcept;
@@ -72,6 +83,8 @@ const char* validate(const lcmt_heartbeat& message) noexcept;
 const char* validate(const lcmt_brain_state& message) noexcept;
 const char* validate(const lcmt_brain_select& message) noexcept;
 const char* validate(const lcmt_brain_installed& message) noexcept;
+const char* validate(const lcmt_sensor_sample& message) noexcept;
+const char* validate(const lcmt_link_health& message) noexcept;
 
 void prepare(lcmt_sensor_frame& message);
 void prepare(lcmt_action_command& message);
@@ -83,5 +96,7 @@ void prepare(lcmt_heartbeat& message);
 void prepare(lcmt_brain_state& message);
 void prepare(lcmt_brain_select& message);
 void prepare(lcmt_brain_installed& message);
+void prepare(lcmt_sensor_sample& message);
+void prepare(lcmt_link_health& message);
 
 }  // namespace klopfdog::bridge
