@@ -38,13 +38,13 @@ void from_sample(const lcmt_sensor_sample& in, hal::SensorSample& out) noexcept 
 
 }  // namespace
 
-void to_message(const hal::SensorFrame& frame, const hal::Stimuli& stimuli,
+void to_message(const hal::SensorUpdate& frame, const hal::Stimuli& stimuli,
                 lcmt_sensor_frame& message) noexcept {
   message.utime = frame.utime;
   message.schema_version = lcmt_sensor_frame::SCHEMA_VERSION;
   message.frame_number = frame.frame_number;
-  message.sample_count = static_cast<std::int8_t>(std::clamp(frame.sample_count, 1, hal::kSamplesPerFrame));
-  for (int i = 0; i < hal::kSamplesPerFrame; ++i)
+  message.sample_count = static_cast<std::int8_t>(std::clamp(frame.sample_count, 1, hal::kSamplesPerUpdate));
+  for (int i = 0; i < hal::kSamplesPerUpdate; ++i)
     to_sample(frame.samples[static_cast<std::size_t>(i)], message.samples[i]);
   message.ball_seen = frame.ball.seen ? 1 : 0;
   message.ball_x = frame.ball.x;
@@ -56,11 +56,12 @@ void to_message(const hal::SensorFrame& frame, const hal::Stimuli& stimuli,
   std::copy(stimuli.begin(), stimuli.end(), message.stimuli);
 }
 
-void from_message(const lcmt_sensor_frame& message, hal::SensorFrame& frame, hal::Stimuli& stimuli) noexcept {
+void from_message(const lcmt_sensor_frame& message, hal::SensorUpdate& frame,
+                  hal::Stimuli& stimuli) noexcept {
   frame.utime = message.utime;
   frame.frame_number = message.frame_number;
   frame.sample_count = message.sample_count;
-  for (int i = 0; i < hal::kSamplesPerFrame; ++i)
+  for (int i = 0; i < hal::kSamplesPerUpdate; ++i)
     from_sample(message.samples[i], frame.samples[static_cast<std::size_t>(i)]);
   frame.ball = {message.ball_seen != 0, message.ball_x, message.ball_y, message.ball_area};
   frame.posture = static_cast<hal::Posture>(message.posture);

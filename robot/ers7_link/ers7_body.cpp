@@ -72,7 +72,7 @@ hal::Posture posture_of(const openr::LinkSensorFrame& f) {
 }
 
 // The robot's units (micro-radians, um/s^2, micrometres) into the HAL's SI units.
-void convert(const openr::LinkSensorFrame& in, const hal::BallSighting& ball, hal::SensorFrame& out) {
+void convert(const openr::LinkSensorFrame& in, const hal::BallSighting& ball, hal::SensorUpdate& out) {
   const std::int64_t latest = static_cast<std::int64_t>(in.frame_number) + ers7::kFramesPerUpdate - 1;
   out.utime = latest * ers7::kFrameMs * 1000;
   out.frame_number = latest;
@@ -202,7 +202,7 @@ struct Ers7Body::Link {
   // Shared with the caller's thread.
   mutable std::mutex mutex;
   std::condition_variable frame_ready;
-  Ring<hal::SensorFrame, 8> frames;
+  Ring<hal::SensorUpdate, 8> frames;
   Ring<actions::ActionEvent, 32> events;
   bool command_pending = false;
   actions::Action pending_action = actions::kNone;
@@ -424,7 +424,7 @@ void Ers7Body::Link::on_session_frame(const FrameView& view) {
   last_robot_sequence = std::max(last_robot_sequence, view.sequence);
   if (Clock::now() - ball_time > kBallForgottenAfter) ball = {};
   if (decode_sensor(view, &sensor)) {
-    hal::SensorFrame frame;
+    hal::SensorUpdate frame;
     convert(sensor, ball, frame);
     frames.push(frame);
     ++health.sensor_frames;
@@ -549,7 +549,7 @@ void Ers7Body::shutdown() {
   health_ = hal::Health::kShutDown;
 }
 
-bool Ers7Body::read_frame(hal::SensorFrame& frame) noexcept {
+bool Ers7Body::read_update(hal::SensorUpdate& frame) noexcept {
   if (!link_ || health_ != hal::Health::kRunning) return false;
   std::lock_guard lock(link_->mutex);
   if (!link_->frames.pop(frame)) return false;
@@ -583,7 +583,7 @@ bool Ers7Body::frame_waiting() const noexcept {
 
 int Ers7Body::frame_fd() const noexcept { return link_ ? link_->frame_fd : -1; }
 
-bool Ers7Body::wait_for_frame(std::chrono::milliseconds timeout) {
+bool Ers7Body::wait_for_update(std::chrono::milliseconds timeout) {
   if (!link_) return false;
   std::unique_lock lock(link_->mutex);
   return link_->frame_ready.wait_for(lock, timeout, [this] { return !link_->frames.empty(); });

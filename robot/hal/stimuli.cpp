@@ -18,7 +18,7 @@ bool StimulusDeriver::touch(int index, int raw, const TouchThreshold& threshold)
 }
 
 // The IR measures slower than it is sampled, so one short reading alone is not a hand.
-bool StimulusDeriver::hand_at_chest(const SensorFrame& frame) const noexcept {
+bool StimulusDeriver::hand_at_chest(const SensorUpdate& frame) const noexcept {
   const double below = calibration_.chest_hand_below_m[static_cast<std::size_t>(frame.posture)];
   const int last = frame.sample_count - 1;
   if (last < 0) return false;
@@ -27,7 +27,7 @@ bool StimulusDeriver::hand_at_chest(const SensorFrame& frame) const noexcept {
          frame.samples[static_cast<std::size_t>(previous)].chest_distance_m < below;
 }
 
-const Stimuli& StimulusDeriver::derive(const SensorFrame& frame) noexcept {
+const Stimuli& StimulusDeriver::derive(const SensorUpdate& frame) noexcept {
   const SensorSample& now = frame.latest();
   const bool front = touch(1, now.back_front_touch, calibration_.back_front);
   const bool middle = touch(2, now.back_middle_touch, calibration_.back_middle);

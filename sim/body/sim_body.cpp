@@ -99,7 +99,7 @@ const cv::Mat& SimBody::camera_image() {
 GroundTruth SimBody::ground_truth() const {
   GroundTruth truth;
   if (!parts_) return truth;
-  const SensorFrame& s = parts_->world.sensors();
+  const WorldSample& s = parts_->world.sensors();
   truth.torso = s.torso;
   truth.ball_position = s.ball_position;
   truth.ball_visible = s.ball_visible;
@@ -126,7 +126,7 @@ void SimBody::step_frame(hal::SensorSample& sample) noexcept {
   parts_->executor.next_frame(targets);
   parts_->world.set_joint_targets(targets);
   parts_->world.step_frame();
-  const SensorFrame& s = parts_->world.sensors();
+  const WorldSample& s = parts_->world.sensors();
   sample.joint_angles_rad = s.joint_angles_rad;
   sample.accelerometer_mps2 = {s.accelerometer_mps2.x, s.accelerometer_mps2.y, s.accelerometer_mps2.z};
   sample.paw_contact = s.paw_contact;
@@ -141,7 +141,7 @@ void SimBody::step_frame(hal::SensorSample& sample) noexcept {
 }
 
 // The camera runs at its own rate; between its frames the last sighting holds.
-void SimBody::update_camera(hal::SensorFrame& frame) noexcept {
+void SimBody::update_camera(hal::SensorUpdate& frame) noexcept {
   const double now = parts_->world.time_s();
   if (!parts_->camera || now + 1e-9 < next_camera_time_s_) {
     frame.ball = last_ball_;
@@ -165,7 +165,7 @@ void SimBody::update_camera(hal::SensorFrame& frame) noexcept {
 }
 
 void SimBody::fill_scene() noexcept {
-  const SensorFrame& s = parts_->world.sensors();
+  const WorldSample& s = parts_->world.sensors();
   CameraScene& scene = parts_->scene;
   scene.camera.position = scene_vector(s.camera.position);
   scene.camera.forward = scene_vector(s.camera.forward);
@@ -196,11 +196,11 @@ void SimBody::check_fall() noexcept {
   }
 }
 
-bool SimBody::read_frame(hal::SensorFrame& frame) noexcept {
+bool SimBody::read_update(hal::SensorUpdate& frame) noexcept {
   if (health_ != hal::Health::kRunning && health_ != hal::Health::kFault) return false;
-  for (int k = 0; k < hal::kSamplesPerFrame; ++k) step_frame(frame.samples[static_cast<std::size_t>(k)]);
-  frame.sample_count = hal::kSamplesPerFrame;
-  const SensorFrame& s = parts_->world.sensors();
+  for (int k = 0; k < hal::kSamplesPerUpdate; ++k) step_frame(frame.samples[static_cast<std::size_t>(k)]);
+  frame.sample_count = hal::kSamplesPerUpdate;
+  const WorldSample& s = parts_->world.sensors();
   frame.utime = static_cast<std::int64_t>(std::llround(s.time_s * 1e6));
   frame.frame_number = s.frame_number;
   update_camera(frame);

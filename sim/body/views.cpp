@@ -55,7 +55,7 @@ SceneColour face_colour(int light, int mode) {
 }  // namespace
 
 CameraScene third_person_scene(DogWorld& world, const DogLights& lights) {
-  const SensorFrame& s = world.sensors();
+  const WorldSample& s = world.sensors();
   CameraScene scene;
   const Vec3& p = s.torso.position;
   const double hx = s.torso.rotation[0], hy = s.torso.rotation[3];  // the torso's heading in the world

@@ -17,7 +17,7 @@ std::int32_t micro(double x) { return static_cast<std::int32_t>(std::lround(x * 
 SceneVector scene_vector(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 // A sensor channel's value in OPEN-R's units.
-std::int32_t channel_value(const SensorFrame& s, SensorChannel channel) {
+std::int32_t channel_value(const WorldSample& s, SensorChannel channel) {
   const auto touch = [&](TouchSensor t) { return s.touch_raw[static_cast<std::size_t>(t)]; };
   switch (channel) {
     case SensorChannel::kAccelForward: return micro(s.accelerometer_mps2.x);
@@ -81,7 +81,7 @@ void SimRobotComm::play_frame(const openr_host::EffectorFrame& frame, const open
 }
 
 void SimRobotComm::write_sample(OSensorFrameVectorData& sensors, int sample) const {
-  const SensorFrame& s = world_->sensors();
+  const WorldSample& s = world_->sensors();
   for (int i = 0; i < static_cast<int>(sensors.vectorInfo.numData); ++i) {
     const openr_host::PrimitiveInfo* info = openr_host::primitive_info(sensors.GetInfo(i)->primitiveID);
     if (info == nullptr) continue;
@@ -110,7 +110,7 @@ void SimRobotComm::write_sample(OSensorFrameVectorData& sensors, int sample) con
 }
 
 void SimRobotComm::fill_scene() {
-  const SensorFrame& s = world_->sensors();
+  const WorldSample& s = world_->sensors();
   scene_.camera.position = scene_vector(s.camera.position);
   scene_.camera.forward = scene_vector(s.camera.forward);
   scene_.camera.up = scene_vector(s.camera.up);

@@ -137,7 +137,7 @@ struct DogWorld::Impl {
   double time = 0.0;
   std::int64_t frame_number = 0;
   Vec3 velocity_at_frame_start;
-  SensorFrame frame;
+  WorldSample frame;
 };
 
 DogWorld::Impl::Impl(const DogWorldConfig& cfg) : config(cfg) {
@@ -419,7 +419,7 @@ void DogWorld::step_frame() {
   w.refresh_sensors();
 }
 
-const SensorFrame& DogWorld::sensors() const { return impl_->frame; }
+const WorldSample& DogWorld::sensors() const { return impl_->frame; }
 double DogWorld::time_s() const { return impl_->time; }
 double DogWorld::physics_step_s() const { return impl_->config.physics_step_s; }
 
@@ -477,7 +477,7 @@ void Trainer::hold_hand_at_chest() {
 void Trainer::remove_hand() { world_->impl_->hand_at_chest = false; }
 
 void Trainer::show_ball_in_front(double ahead_m, double left_m, double height_m) {
-  const SensorFrame& now = world_->sensors();
+  const WorldSample& now = world_->sensors();
   const Rotation& r = now.torso.rotation;
   const double heading = std::atan2(r[3], r[0]);  // the torso's x axis on the floor
   const Vec3 at{now.torso.position.x + ahead_m * std::cos(heading) - left_m * std::sin(heading),

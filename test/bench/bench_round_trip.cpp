@@ -237,10 +237,10 @@ void BM_RawLinkRoundTrip(benchmark::State& state) {
     body.start();
     std::atomic<bool> running{true};
     std::thread pc([&] {
-      hal::SensorFrame frame;
+      hal::SensorUpdate frame;
       for (long n = 0; running;) {
-        if (!body.wait_for_frame(std::chrono::milliseconds(100))) continue;
-        while (body.read_frame(frame)) {
+        if (!body.wait_for_update(std::chrono::milliseconds(100))) continue;
+        while (body.read_update(frame)) {
           if (++n % 3 == 0) body.command(actions::kNone);  // nothing to do: the dog ignores it
         }
       }

@@ -18,12 +18,12 @@ void walk(benchmark::State& state, Camera camera) {
   body.configure();
   body.start();
   if (camera == Camera::kBallInView) body.trainer().show_ball_in_front(0.4, 0.0, 0.2);
-  hal::SensorFrame frame;
-  for (int i = 0; i < 100; ++i) body.read_frame(frame);  // warm-up
+  hal::SensorUpdate frame;
+  for (int i = 0; i < 100; ++i) body.read_update(frame);  // warm-up
   const double start_s = body.ground_truth().time_s;
   for (auto _ : state) {
     body.command(actions::kForward);
-    body.read_frame(frame);
+    body.read_update(frame);
     if (camera == Camera::kBallInView)
       body.trainer().show_ball_in_front(0.4, 0.0, 0.2);  // the trainer walks along
   }

@@ -111,7 +111,7 @@ TEST(BridgeMessages, EveryTypeRoundTrips) {
 }
 
 TEST(BridgeMessages, SensorFrameConvertsFromAndToTheHal) {
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   frame.utime = 64000;
   frame.frame_number = 8;
   frame.sample_count = 4;
@@ -126,7 +126,7 @@ TEST(BridgeMessages, SensorFrameConvertsFromAndToTheHal) {
   bridge::prepare(message);
   bridge::to_message(frame, stimuli, message);
   EXPECT_EQ(bridge::validate(message), nullptr);
-  hal::SensorFrame back;
+  hal::SensorUpdate back;
   hal::Stimuli back_stimuli{};
   bridge::from_message(round_trip(message), back, back_stimuli);
   EXPECT_EQ(back.utime, 64000);

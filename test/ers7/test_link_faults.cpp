@@ -32,14 +32,14 @@ struct Controller {
   ers7_link::Ers7Body& body;
   long frames = 0;
   long ball_frames = 0;
-  hal::SensorFrame last;
+  hal::SensorUpdate last;
 
   void run(std::chrono::milliseconds how_long, actions::Action action) {
     const auto until = Clock::now() + how_long;
     auto next_command = Clock::now();
     while (Clock::now() < until) {
-      body.wait_for_frame(10ms);
-      while (body.read_frame(last)) {
+      body.wait_for_update(10ms);
+      while (body.read_update(last)) {
         ++frames;
         ball_frames += last.ball.seen;
       }

@@ -61,8 +61,8 @@ TEST(Ers7LinkNoAllocation, ALiveSessionWithTheCameraAllocatesNothingOnTheRobot) 
               allocations);
 }
 
-// The PC's side: the body process's frame path through the ers7 backend (read_frame,
-// command, wait_for_frame, link_health) allocates nothing on its thread, against the
+// The PC's side: the body process's frame path through the ers7 backend (read_update,
+// command, wait_for_update, link_health) allocates nothing on its thread, against the
 // emulated dog in wall-clock time. The backend's network thread seals and checks
 // every frame with OpenSSL, whose HMAC contexts come from the heap; it is counted and
 // reported, not asserted.
@@ -78,14 +78,14 @@ TEST(Ers7LinkNoAllocation, TheBackendsFramePathAllocatesNothingOnTheBodysThread)
   ers7_link::Ers7Body body(config);
   body.configure();
   body.start();
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   long frames = 0;
   const actions::Action plan[] = {actions::kForward, actions::kStop, actions::kBackward, actions::kStand};
   const auto run = [&](std::chrono::milliseconds how_long) {
     const auto until = std::chrono::steady_clock::now() + how_long;
     for (int i = 0; std::chrono::steady_clock::now() < until; ++i) {
-      body.wait_for_frame(std::chrono::milliseconds(10));
-      while (body.read_frame(frame)) ++frames;
+      body.wait_for_update(std::chrono::milliseconds(10));
+      while (body.read_update(frame)) ++frames;
       if (i % 10 == 0) body.command(plan[i / 300 % 4]);
       (void)body.link_health();
     }

@@ -87,12 +87,12 @@ Outcome on_sim_body(actions::Action action, double seconds) {
   sim::SimBody body(config);
   body.configure();
   body.start();
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   const auto run = [&](double s, actions::Action a) {
     const int cycles = static_cast<int>(s * 1000.0 / ers7::kSensorUpdateMs + 0.5);
     for (int i = 0; i < cycles; ++i) {
       if (a != actions::kNone && i % 3 == 0) body.command(a);
-      body.read_frame(frame);
+      body.read_update(frame);
     }
   };
   run(1.0, actions::kNone);

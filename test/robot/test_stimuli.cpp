@@ -8,8 +8,8 @@ using namespace klopfdog;
 using hal::Stimulus;
 
 namespace {
-hal::SensorFrame frame_with(void (*edit)(hal::SensorSample&)) {
-  hal::SensorFrame frame;
+hal::SensorUpdate frame_with(void (*edit)(hal::SensorSample&)) {
+  hal::SensorUpdate frame;
   frame.sample_count = 4;
   for (auto& sample : frame.samples) edit(sample);
   return frame;
@@ -79,7 +79,7 @@ TEST(Stimuli, BallNeedsTheMinimumArea) {
   hal::Calibration calibration;
   calibration.ball.min_area = 0.01;
   hal::StimulusDeriver deriver(calibration);
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   frame.sample_count = 1;
   frame.ball = {true, 0.5, 0.5, 0.005};
   EXPECT_EQ(value(deriver.derive(frame), Stimulus::kBall), 0.0);

@@ -18,7 +18,7 @@ struct RunningBody {
     const int frames = static_cast<int>(seconds * 1000.0 / ers7::kSensorUpdateMs + 0.5);
     for (int i = 0; i < frames; ++i) {
       if (command != actions::kNone) body.command(command);
-      body.read_frame(frame);
+      body.read_update(frame);
       stimuli = deriver.derive(frame);
       for (int s = 0; s < hal::kStimulusCount; ++s) {
         if (stimuli[static_cast<std::size_t>(s)] > 0) ever_on[static_cast<std::size_t>(s)] = true;
@@ -41,7 +41,7 @@ struct RunningBody {
 
   sim::SimBody body;
   hal::StimulusDeriver deriver;
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   hal::Stimuli stimuli{};
   std::array<bool, hal::kStimulusCount> ever_on{};
   std::vector<actions::ActionEvent> events;

@@ -35,7 +35,7 @@ struct DrivenDog {
     world.step_frame();
   }
   // Runs for `seconds`, calling `check` after every frame.
-  void run(double seconds, const std::function<void(const SensorFrame&)>& check = {}) {
+  void run(double seconds, const std::function<void(const WorldSample&)>& check = {}) {
     const int frames = static_cast<int>(std::lround(seconds / motion::kFrameSeconds));
     for (int i = 0; i < frames; ++i) {
       frame();
@@ -48,13 +48,13 @@ struct DrivenDog {
 };
 
 // Cosine of the angle between the torso's up axis and the world's: 1 upright.
-inline double uprightness(const SensorFrame& frame) { return frame.torso.rotation[8]; }
+inline double uprightness(const WorldSample& frame) { return frame.torso.rotation[8]; }
 
 // Nose-up pitch of the torso, radians.
-inline double pitch(const SensorFrame& frame) { return std::asin(frame.torso.rotation[6]); }
+inline double pitch(const WorldSample& frame) { return std::asin(frame.torso.rotation[6]); }
 
 // Height of a point on the torso (torso frame) above the floor.
-inline double torso_point_height(const SensorFrame& frame, double x, double z) {
+inline double torso_point_height(const WorldSample& frame, double x, double z) {
   const auto& r = frame.torso.rotation;
   return frame.torso.position.z + r[6] * x + r[8] * z;
 }
@@ -64,7 +64,7 @@ inline double torso_point_height(const SensorFrame& frame, double x, double z) {
 namespace klopfdog::sim::testing {
 
 // A world point in the torso's frame.
-inline Vec3 in_torso_frame(const SensorFrame& frame, Vec3 world) {
+inline Vec3 in_torso_frame(const WorldSample& frame, Vec3 world) {
   const auto& r = frame.torso.rotation;
   const Vec3 d{world.x - frame.torso.position.x, world.y - frame.torso.position.y,
                world.z - frame.torso.position.z};

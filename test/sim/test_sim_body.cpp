@@ -12,12 +12,12 @@ using test::RunningBody;
 
 TEST(SimBody, LifecycleGatesTheFramePath) {
   sim::SimBody body(sim::SimBodyConfig{});
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   EXPECT_EQ(body.health(), hal::Health::kUnconfigured);
-  EXPECT_FALSE(body.read_frame(frame));
+  EXPECT_FALSE(body.read_update(frame));
   body.configure();
   EXPECT_EQ(body.health(), hal::Health::kConfigured);
-  EXPECT_FALSE(body.read_frame(frame)) << "no frames before start";
+  EXPECT_FALSE(body.read_update(frame)) << "no frames before start";
   body.command(actions::kForward);
   actions::ActionEvent event;
   ASSERT_TRUE(body.poll_event(event));
@@ -25,22 +25,22 @@ TEST(SimBody, LifecycleGatesTheFramePath) {
   EXPECT_EQ(event.reason, actions::kNotRunning);
   body.start();
   EXPECT_EQ(body.health(), hal::Health::kRunning);
-  EXPECT_TRUE(body.read_frame(frame));
+  EXPECT_TRUE(body.read_update(frame));
   body.stop();
   EXPECT_EQ(body.health(), hal::Health::kStopped);
-  EXPECT_FALSE(body.read_frame(frame));
+  EXPECT_FALSE(body.read_update(frame));
   body.start();
-  EXPECT_TRUE(body.read_frame(frame));
+  EXPECT_TRUE(body.read_update(frame));
   body.shutdown();
   EXPECT_EQ(body.health(), hal::Health::kShutDown);
 }
 
 TEST(SimBody, FramesComeEvery32msWithFourSamples) {
   RunningBody dog;
-  hal::SensorFrame first;
-  dog.body.read_frame(first);
-  hal::SensorFrame second;
-  dog.body.read_frame(second);
+  hal::SensorUpdate first;
+  dog.body.read_update(first);
+  hal::SensorUpdate second;
+  dog.body.read_update(second);
   EXPECT_EQ(second.utime - first.utime, 32000);
   EXPECT_EQ(second.frame_number - first.frame_number, 4);
   EXPECT_EQ(second.sample_count, 4);

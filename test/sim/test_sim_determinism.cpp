@@ -14,7 +14,7 @@ std::vector<double> trajectory(std::uint64_t seed) {
   std::vector<double> samples;
   for (motion::Motion m : {motion::kWalkForward, motion::kSit, motion::kWalkBackward}) {
     dog.generator.request(m);
-    dog.run(2.0, [&](const SensorFrame& f) {
+    dog.run(2.0, [&](const WorldSample& f) {
       samples.insert(samples.end(),
                      {f.torso.position.x, f.torso.position.y, f.torso.position.z, f.torso.quaternion[0],
                       f.torso.quaternion[3], f.joint_angles_rad[2], f.accelerometer_mps2.z, f.chest_ir_mm,

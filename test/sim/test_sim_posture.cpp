@@ -19,7 +19,7 @@ TEST(SimModel, MassIsTheErs7s) {
 TEST(SimModel, ServosTrackTheStandPose) {
   DrivenDog dog;
   dog.run(0.5);
-  const SensorFrame& now = dog.world.sensors();
+  const WorldSample& now = dog.world.sensors();
   const auto stand = motion::key_pose(motion::kPoseStand);
   for (int j = 0; j < ers7::kJointCount; ++j)
     EXPECT_NEAR(now.joint_angles_rad[j], stand.joints[j], 0.08) << ers7::kJointNames[j];
@@ -30,7 +30,7 @@ TEST(SimModel, JointSignsPutTheLyingPawsWhereTheMotionModuleSays) {
   // sign conventions); a flipped rotor or knee would put them under the body.
   DrivenDog dog(motion::kLie);
   dog.run(1.0);
-  const SensorFrame& now = dog.world.sensors();
+  const WorldSample& now = dog.world.sensors();
   for (int leg = 0; leg < ers7::kLegCount; ++leg) {
     const Vec3 paw = in_torso_frame(now, now.paw_positions[leg]);
     const bool front = leg < ers7::kLeftBack;
@@ -45,11 +45,11 @@ TEST(SimPosture, StandsSixtySecondsWithoutFalling) {
   const double start_height = dog.world.sensors().torso.position.z;
   double lowest = 1.0;
   double least_upright = 1.0;
-  dog.run(60.0, [&](const SensorFrame& f) {
+  dog.run(60.0, [&](const WorldSample& f) {
     lowest = std::min(lowest, f.torso.position.z);
     least_upright = std::min(least_upright, uprightness(f));
   });
-  const SensorFrame& end = dog.world.sensors();
+  const WorldSample& end = dog.world.sensors();
   std::printf("stand: start height %.3f m, lowest %.3f m, least upright %.4f, moved %.4f m\n", start_height,
               lowest, least_upright, std::hypot(end.torso.position.x, end.torso.position.y));
   EXPECT_GT(start_height, 0.12);
@@ -67,7 +67,7 @@ TEST(SimPosture, SitLowersTheRearHoldsStillAndStandsUpAgain) {
   dog.generator.request(motion::kSit);
   dog.run(4.0);
   ASSERT_TRUE(dog.generator.settled());
-  const SensorFrame sat = dog.world.sensors();
+  const WorldSample sat = dog.world.sensors();
   const double sitting_rear = torso_point_height(sat, kRearX, 0.0);
   const double sitting_front = torso_point_height(sat, -kRearX, 0.0);
   std::printf("sit: rear %.3f -> %.3f m, front %.3f -> %.3f m, pitch %.1f deg\n", standing_rear, sitting_rear,
@@ -77,7 +77,7 @@ TEST(SimPosture, SitLowersTheRearHoldsStillAndStandsUpAgain) {
   EXPECT_GT(pitch(sat), 0.25);
 
   double largest_drift = 0.0;  // holds still: the torso stays put for 5 s of sitting
-  dog.run(5.0, [&](const SensorFrame& f) {
+  dog.run(5.0, [&](const WorldSample& f) {
     const double dx = f.torso.position.x - sat.torso.position.x;
     const double dy = f.torso.position.y - sat.torso.position.y;
     const double dz = f.torso.position.z - sat.torso.position.z;
@@ -88,7 +88,7 @@ TEST(SimPosture, SitLowersTheRearHoldsStillAndStandsUpAgain) {
   dog.generator.request(motion::kStand);
   dog.run(3.0);
   ASSERT_TRUE(dog.generator.settled());
-  const SensorFrame stood = dog.world.sensors();
+  const WorldSample stood = dog.world.sensors();
   EXPECT_NEAR(torso_point_height(stood, kRearX, 0.0), standing_rear, 0.015);
   EXPECT_GT(uprightness(stood), 0.98);
 }
@@ -99,11 +99,11 @@ TEST(SimPosture, LiesDownAndGetsUpAgain) {
   const double standing_height = dog.world.sensors().torso.position.z;
   dog.generator.request(motion::kLie);
   double least_upright = 1.0;
-  dog.run(5.0, [&](const SensorFrame& f) { least_upright = std::min(least_upright, uprightness(f)); });
+  dog.run(5.0, [&](const WorldSample& f) { least_upright = std::min(least_upright, uprightness(f)); });
   ASSERT_TRUE(dog.generator.settled());
   const double lying_height = dog.world.sensors().torso.position.z;
   dog.generator.request(motion::kStand);
-  dog.run(4.0, [&](const SensorFrame& f) { least_upright = std::min(least_upright, uprightness(f)); });
+  dog.run(4.0, [&](const WorldSample& f) { least_upright = std::min(least_upright, uprightness(f)); });
   std::printf("lie: torso %.3f -> %.3f -> %.3f m, least upright %.3f\n", standing_height, lying_height,
               dog.world.sensors().torso.position.z, least_upright);
   EXPECT_LT(lying_height, 0.07);

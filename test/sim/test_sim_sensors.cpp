@@ -18,7 +18,7 @@ TEST(SimSensors, EachPressReadsOnItsOwnSensorOnly) {
   for (int s = 0; s < kTouchSensorCount; ++s) {
     dog.world.trainer().press(TouchSensor(s));
     dog.run(0.1);
-    const SensorFrame& f = dog.world.sensors();
+    const WorldSample& f = dog.world.sensors();
     for (int other = 0; other < kTouchSensorCount; ++other) {
       if (other == s) {
         EXPECT_GE(f.touch_raw[other], 40);
@@ -41,7 +41,7 @@ TEST(SimSensors, HandAtTheChestReadsCloseAndNothingElse) {
   dog.run(0.2);
   dog.world.trainer().hold_hand_at_chest();
   dog.run(0.1);
-  const SensorFrame& f = dog.world.sensors();
+  const WorldSample& f = dog.world.sensors();
   EXPECT_EQ(f.chest_ir_hit, RayHit::kHand);
   EXPECT_LT(f.chest_ir_mm, kChestIrHandThresholdMm);
   EXPECT_GE(f.chest_ir_mm, ers7::kChestIrMinMm);
@@ -55,7 +55,7 @@ TEST(SimSensors, HandAtTheChestReadsCloseAndNothingElse) {
 // The chest IR's lowest reading over a run, without a hand.
 double lowest_chest_ir(DrivenDog& dog, double seconds) {
   double lowest = ers7::kChestIrMaxMm;
-  dog.run(seconds, [&](const SensorFrame& f) {
+  dog.run(seconds, [&](const WorldSample& f) {
     lowest = std::min(lowest, f.chest_ir_mm);
     EXPECT_NE(f.chest_ir_hit, RayHit::kHand);
   });
@@ -84,7 +84,7 @@ TEST(SimSensors, WalkingIntoAWallDoesNotFakeAHand) {
   dog.world.add_wall({{0.45, 0.0, 0.25}, {0.05, 1.0, 0.25}, 0.0});
   dog.generator.request(motion::kWalkForward);
   const double lowest = lowest_chest_ir(dog, 10.0);
-  const SensorFrame& f = dog.world.sensors();
+  const WorldSample& f = dog.world.sensors();
   std::printf("wall: lowest chest IR %.0f mm, torso at x %.3f m, chest sees %d\n", lowest, f.torso.position.x,
               static_cast<int>(f.chest_ir_hit));
   EXPECT_GT(f.torso.position.x, 0.15) << "the dog reached the wall";
@@ -95,7 +95,7 @@ TEST(SimSensors, WalkingIntoAWallDoesNotFakeAHand) {
 TEST(SimSensors, StandingDogRestsOnFourPawsAndFeelsGravity) {
   DrivenDog dog;
   dog.run(1.0);
-  const SensorFrame& f = dog.world.sensors();
+  const WorldSample& f = dog.world.sensors();
   for (int leg = 0; leg < ers7::kLegCount; ++leg) EXPECT_TRUE(f.paw_contact[leg]);
   EXPECT_NEAR(f.accelerometer_mps2.z, 9.81, 0.3);
   EXPECT_NEAR(f.accelerometer_mps2.x, 0.0, 0.8);  // the heavy head pitches the torso down by about 3 degrees
@@ -111,7 +111,7 @@ TEST(SimSensors, BallShowsMovesAndHides) {
   EXPECT_FALSE(dog.world.sensors().ball_visible);
   trainer.show_ball_in_front(0.3);
   dog.run(0.1);
-  const SensorFrame& f = dog.world.sensors();
+  const WorldSample& f = dog.world.sensors();
   EXPECT_TRUE(f.ball_visible);
   EXPECT_NEAR(f.ball_position.x, f.torso.position.x + 0.3, 0.01);
   EXPECT_NEAR(f.ball_position.z, kBallRadius, 1e-9);

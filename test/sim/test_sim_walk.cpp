@@ -27,7 +27,7 @@ WalkResult walk(motion::Motion direction, double seconds, double step_s = 0.002)
   const double hy = r[3] / std::hypot(r[0], r[3]);
   dog.generator.request(direction);
   WalkResult result;
-  dog.run(seconds, [&](const SensorFrame& f) {
+  dog.run(seconds, [&](const WorldSample& f) {
     result.least_upright = std::min(result.least_upright, uprightness(f));
     result.lowest = std::min(result.lowest, f.torso.position.z);
   });
@@ -72,7 +72,7 @@ TEST(SimWalk, SittingDogStandsUpThenWalks) {
   const double x0 = dog.world.sensors().torso.position.x;
   dog.generator.request(motion::kWalkForward);
   double least_upright = 1.0;
-  dog.run(5.0, [&](const SensorFrame& f) { least_upright = std::min(least_upright, uprightness(f)); });
+  dog.run(5.0, [&](const WorldSample& f) { least_upright = std::min(least_upright, uprightness(f)); });
   EXPECT_GT(dog.world.sensors().torso.position.x - x0, 0.3);
   EXPECT_GT(least_upright, 0.9);
 }

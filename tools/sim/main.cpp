@@ -104,7 +104,7 @@ int simulate(const Run& run) {
     outside = std::make_unique<sim::CameraRenderer>(cv::Size{416, 320});
   }
   hal::StimulusDeriver deriver(run.config.calibration);
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   std::size_t next_action = 0;
   actions::Action current = actions::kNone;
   double next_print = 0.0, next_png = 0.0;
@@ -116,7 +116,7 @@ int simulate(const Run& run) {
     while (next_action < run.plan.size() && run.plan[next_action].at_s <= t)
       current = run.plan[next_action++].action;
     body.command(current);
-    body.read_frame(frame);
+    body.read_update(frame);
     deriver.derive(frame);
     if (t + 1e-9 >= next_print) {
       const auto p = body.ground_truth().torso.position;

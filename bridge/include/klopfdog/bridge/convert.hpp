@@ -10,10 +10,10 @@
 namespace klopfdog::bridge {
 
 // Fills `message` (prepared once with prepare()) from a frame and its derived stimuli. No allocation.
-void to_message(const hal::SensorFrame& frame, const hal::Stimuli& stimuli,
+void to_message(const hal::SensorUpdate& frame, const hal::Stimuli& stimuli,
                 lcmt_sensor_frame& message) noexcept;
 // The inverse, for a validated message.
-void from_message(const lcmt_sensor_frame& message, hal::SensorFrame& frame, hal::Stimuli& stimuli) noexcept;
+void from_message(const lcmt_sensor_frame& message, hal::SensorUpdate& frame, hal::Stimuli& stimuli) noexcept;
 
 // An action event as the body reports it; `utime` is the body's clock. No allocation
 // once `message` is prepared.

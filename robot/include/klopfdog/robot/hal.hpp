@@ -1,7 +1,7 @@
 // The hardware-abstraction layer: what the controller sees of a dog, whatever is
 // underneath (the ODE-simulated ERS-7 or the real one over Wi-Fi).
 //
-// Real-time rule: after start(), read_frame(), command() and poll_event() allocate
+// Real-time rule: after start(), read_update(), command() and poll_event() allocate
 // nothing, take no unbounded lock and throw nothing
 // (test/sim/test_sim_body_no_allocation.cpp counts it on the simulated backend).
 #pragma once
@@ -15,7 +15,7 @@
 
 namespace klopfdog::hal {
 
-inline constexpr int kSamplesPerFrame = ers7::kFramesPerUpdate;
+inline constexpr int kSamplesPerUpdate = ers7::kFramesPerUpdate;
 
 // One 8 ms sample of every ERS-7 sensor: SI units where one exists, the robot's raw
 // units otherwise.
@@ -49,11 +49,11 @@ const char* posture_name(Posture posture);
 
 // One robot sensor update, every 32 ms: the latest of its four 8 ms samples, and
 // all four where the backend has them (oldest first).
-struct SensorFrame {
+struct SensorUpdate {
   std::int64_t utime = 0;         // microseconds on the body's clock
   std::int64_t frame_number = 0;  // the robot's own 8 ms frame counter, of the latest sample
   int sample_count = 0;           // 1..4
-  std::array<SensorSample, kSamplesPerFrame> samples{};
+  std::array<SensorSample, kSamplesPerUpdate> samples{};
   BallSighting ball;
   Posture posture = Posture::kStanding;
   actions::Action action = actions::kNone;  // the action the body is carrying out
@@ -84,7 +84,7 @@ class Body {
 
   // The next sensor update (for the simulator: after simulating 32 ms). Returns
   // false, leaving `frame` alone, when the body is not running.
-  virtual bool read_frame(SensorFrame& frame) noexcept = 0;
+  virtual bool read_update(SensorUpdate& frame) noexcept = 0;
   // Carried out from the next 8 ms frame on; see klopfdog/robot/actions.hpp.
   virtual void command(actions::Action action) noexcept = 0;
   // Action progress (started, finished, preempted, refused), oldest first.

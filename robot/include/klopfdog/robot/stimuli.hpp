@@ -47,13 +47,13 @@ class StimulusDeriver {
 
   // Derives the stimuli of one frame. Keeps the touch sensors' on/off state between
   // frames for the hysteresis; allocates nothing.
-  const Stimuli& derive(const SensorFrame& frame) noexcept;
+  const Stimuli& derive(const SensorUpdate& frame) noexcept;
   const Stimuli& stimuli() const noexcept { return stimuli_; }
   void reset() noexcept;
 
  private:
   bool touch(int index, int raw, const TouchThreshold& threshold) noexcept;
-  bool hand_at_chest(const SensorFrame& frame) const noexcept;
+  bool hand_at_chest(const SensorUpdate& frame) const noexcept;
 
   Calibration calibration_;
   std::array<bool, 4> touch_on_{};  // head, back front, middle, rear

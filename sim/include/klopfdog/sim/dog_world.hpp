@@ -60,7 +60,7 @@ struct NoseCameraPose {
   Vec3 up{0, 0, 1};       // the head's up axis
 };
 
-struct SensorFrame {
+struct WorldSample {
   double time_s = 0.0;
   std::int64_t frame_number = 0;
   JointAngles joint_angles_rad{};
@@ -143,7 +143,7 @@ class DogWorld {
   // Advances one 8 ms frame (several physics steps) and refreshes sensors().
   void step_frame();
 
-  const SensorFrame& sensors() const;
+  const WorldSample& sensors() const;
   double time_s() const;
   Trainer& trainer() { return trainer_; }
 

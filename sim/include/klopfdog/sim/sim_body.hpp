@@ -2,7 +2,7 @@
 // semantics, the nose camera and the ball detector, stepped in the robot's own
 // rhythm (four 8 ms frames per 32 ms sensor update).
 //
-// Real-time rule: after start(), read_frame(), command() and poll_event() allocate
+// Real-time rule: after start(), read_update(), command() and poll_event() allocate
 // nothing (test/sim/test_sim_body_no_allocation.cpp names the one library call that
 // still may, and why).
 #pragma once
@@ -50,7 +50,7 @@ class SimBody final : public hal::Body {
   hal::Health health() const override { return health_; }
   std::string fault() const override { return fault_; }
 
-  bool read_frame(hal::SensorFrame& frame) noexcept override;
+  bool read_update(hal::SensorUpdate& frame) noexcept override;
   void command(actions::Action action) noexcept override;
   bool poll_event(actions::ActionEvent& event) noexcept override;
 
@@ -65,7 +65,7 @@ class SimBody final : public hal::Body {
  private:
   struct Parts;
   void step_frame(hal::SensorSample& sample) noexcept;
-  void update_camera(hal::SensorFrame& frame) noexcept;
+  void update_camera(hal::SensorUpdate& frame) noexcept;
   void fill_scene() noexcept;
   hal::Posture posture() const noexcept;
   void check_fall() noexcept;

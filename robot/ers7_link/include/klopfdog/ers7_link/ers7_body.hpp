@@ -5,7 +5,7 @@
 // it, sends the controller's commands and a heartbeat every 100 ms, and reconnects
 // after link loss (backing off from 100 ms to 1 s) while the caller carries on.
 //
-// Real-time rule (hal.hpp): read_frame(), command() and poll_event() take one short
+// Real-time rule (hal.hpp): read_update(), command() and poll_event() take one short
 // lock, allocate nothing and never wait on the network.
 #pragma once
 
@@ -84,12 +84,12 @@ class Ers7Body final : public hal::Body {
 
   // The next sensor frame the dog sent, oldest first; false when none is waiting
   // (the link is down or the next 32 ms have not passed).
-  bool read_frame(hal::SensorFrame& frame) noexcept override;
+  bool read_update(hal::SensorUpdate& frame) noexcept override;
   void command(actions::Action action) noexcept override;
   bool poll_event(actions::ActionEvent& event) noexcept override;
 
   // Waits up to `timeout` for a frame to be waiting (for a loop paced by the robot).
-  bool wait_for_frame(std::chrono::milliseconds timeout);
+  bool wait_for_update(std::chrono::milliseconds timeout);
   bool frame_waiting() const noexcept;
   // Readable while a frame is waiting (-1 before configure()): a loop that also waits on
   // other descriptors (LCM's) wakes the moment a frame comes, not at its next timeout.
