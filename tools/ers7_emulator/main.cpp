@@ -276,6 +276,52 @@ class ViewRecorder {
   sim::CameraRenderer outside_{cv::Size{416, 320}};
 };
 
+// What the run records besides the objects' output, as the options ask; closed at the end.
+struct Recorders {
+  std::unique_ptr<openr_host::JointLog> joint_log;
+  std::unique_ptr<openr_host::SpeakerWav> speaker_wav;
+  std::unique_ptr<ViewRecorder> views;
+
+  Recorders(const Options& o, openr_host::Runtime& runtime) {
+    if (!o.joint_log.empty())
+      runtime.set_joint_log((joint_log = std::make_unique<openr_host::JointLog>(o.joint_log)).get());
+    if (!o.speaker_wav.empty())
+      runtime.set_speaker_wav((speaker_wav = std::make_unique<openr_host::SpeakerWav>(o.speaker_wav)).get());
+    if (!o.png_dir.empty()) views = std::make_unique<ViewRecorder>(o.png_dir, o.png_every);
+  }
+  void close() {
+    if (joint_log) joint_log->close();
+    if (speaker_wav) speaker_wav->close();
+  }
+};
+
+// The cycles, one per 32 ms of the wall clock, until --seconds, a signal or the objects'
+// Shutdown; gives how late each began.
+std::vector<double> run_cycles(const Options& o, openr_host::Runtime& runtime, sim::DogWorld& world,
+                               const sim::SimRobotComm& port, ViewRecorder* views) {
+  const auto period = std::chrono::milliseconds(ers7::kSensorUpdateMs);
+  const long cycles = o.seconds > 0 ? std::lround(o.seconds * 1000.0 / ers7::kSensorUpdateMs) : -1;
+  std::vector<double> lateness_ms;
+  lateness_ms.reserve(cycles > 0 ? static_cast<std::size_t>(cycles) : 1u << 20);
+  std::string trainer_pending;
+  auto next = Clock::now();
+  for (long i = 0; (cycles < 0 || i < cycles) && !stop_requested && !runtime.shutdown_requested(); ++i) {
+    if (o.trainer_stdin) read_trainer_lines(world.trainer(), runtime, trainer_pending);
+    const double late = std::chrono::duration<double, std::milli>(Clock::now() - next).count();
+    if (lateness_ms.size() < lateness_ms.capacity()) lateness_ms.push_back(std::max(0.0, late));
+    runtime.cycle();
+    if (views != nullptr) views->update(world, port);
+    next += period;
+    // Serve the network while waiting for the next cycle.
+    for (auto left = next - Clock::now(); left > std::chrono::milliseconds(1); left = next - Clock::now()) {
+      runtime.poll_network(
+          static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(left).count()) - 1);
+    }
+    std::this_thread::sleep_until(next);
+  }
+  return lateness_ms;
+}
+
 int run(Prepared& prepared) {
   const Options& o = prepared.options;
   const openr_host::MemoryStick& stick = *prepared.stick;
@@ -290,46 +336,18 @@ int run(Prepared& prepared) {
   config.listen_port_override = o.port;
   openr_host::Runtime runtime(config, port);
   for (const openr_host::ObjectType* type : stick.types()) runtime.add_object(*type);
-  std::unique_ptr<openr_host::JointLog> joint_log;
-  std::unique_ptr<openr_host::SpeakerWav> speaker_wav;
-  if (!o.joint_log.empty())
-    runtime.set_joint_log((joint_log = std::make_unique<openr_host::JointLog>(o.joint_log)).get());
-  if (!o.speaker_wav.empty())
-    runtime.set_speaker_wav((speaker_wav = std::make_unique<openr_host::SpeakerWav>(o.speaker_wav)).get());
-  std::unique_ptr<ViewRecorder> views;
-  if (!o.png_dir.empty()) views = std::make_unique<ViewRecorder>(o.png_dir, o.png_every);
+  Recorders recorders(o, runtime);
   runtime.boot();
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  std::string trainer_pending;
   runtime.poll_network(0);  // the objects' listens go out: the endpoints bind
   if (const int bound = runtime.bound_port(kKlopfdogPort); bound >= 0) {
     std::printf("klopfdog ers7-emulator: listening on 127.0.0.1:%d\n", bound);
   }
   std::fflush(stdout);
-
-  const auto period = std::chrono::milliseconds(ers7::kSensorUpdateMs);
-  const long cycles = o.seconds > 0 ? std::lround(o.seconds * 1000.0 / ers7::kSensorUpdateMs) : -1;
-  std::vector<double> lateness_ms;
-  lateness_ms.reserve(cycles > 0 ? static_cast<std::size_t>(cycles) : 1u << 20);
-  auto next = Clock::now();
-  for (long i = 0; (cycles < 0 || i < cycles) && !stop_requested && !runtime.shutdown_requested(); ++i) {
-    if (o.trainer_stdin) read_trainer_lines(world.trainer(), runtime, trainer_pending);
-    const double late = std::chrono::duration<double, std::milli>(Clock::now() - next).count();
-    if (lateness_ms.size() < lateness_ms.capacity()) lateness_ms.push_back(std::max(0.0, late));
-    runtime.cycle();
-    if (views) views->update(world, port);
-    next += period;
-    // Serve the network while waiting for the next cycle.
-    for (auto left = next - Clock::now(); left > std::chrono::milliseconds(1); left = next - Clock::now()) {
-      runtime.poll_network(
-          static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(left).count()) - 1);
-    }
-    std::this_thread::sleep_until(next);
-  }
+  const std::vector<double> lateness_ms = run_cycles(o, runtime, world, port, recorders.views.get());
   runtime.shutdown();  // the objects' DoStop: klopfdog's prints the link's figures
-  if (joint_log) joint_log->close();
-  if (speaker_wav) speaker_wav->close();
+  recorders.close();
   std::fflush(stdout);
   std::printf(
       "cycles %zu, start lateness against the 32 ms period: median %.3f ms, p99 %.3f ms, worst %.3f ms\n",

@@ -93,10 +93,10 @@ int count_value(const std::string& value, const std::string& key) {
   return std::stoi(value);
 }
 
-void parse_line(const std::string& raw, int number, Config& config) {
+// The line without its comment ("//" outside the quoted service name to the end) and blanks.
+std::string strip_comment(const std::string& raw) {
   std::string line = raw;
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  // A comment runs from "//" outside the quoted service name to the end of the line.
   bool quoted = false;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     if (line[i] == '"') quoted = !quoted;
@@ -105,7 +105,65 @@ void parse_line(const std::string& raw, int number, Config& config) {
       break;
     }
   }
-  line = trim(line);
+  return trim(line);
+}
+
+// "Object.Sub.DataType.S|O" in double quotes: the service's name and its Sub field.
+Service service_name(const std::string& field) {
+  const std::string quoted_name = trim(field);
+  if (quoted_name.size() < 3 || quoted_name.front() != '"' || quoted_name.back() != '"') {
+    throw Refused{"Service: the service name must be in double quotes"};
+  }
+  Service service;
+  service.name = quoted_name.substr(1, quoted_name.size() - 2);
+  const std::vector<std::string> parts = split(service.name, '.');
+  if (parts.size() != 4) {
+    throw Refused{"Service: '" + service.name + "' is not Object.Sub.DataType.S or .O (4 fields)"};
+  }
+  for (const std::string& part : parts) {
+    if (!identifier(part))
+      throw Refused{"Service: '" + service.name + "' has an empty or non-identifier field"};
+  }
+  if (parts[3] != "S" && parts[3] != "O") {
+    throw Refused{"Service: '" + service.name + "' ends neither in .S (subject) nor .O (observer)"};
+  }
+  service.sub = parts[1];
+  return service;
+}
+
+// Service : "Name.Sub.DataType.S|O", function, function
+void parse_service(const std::string& value, Config& config) {
+  const std::vector<std::string> fields = split(value, ',');
+  if (fields.size() != 3) {
+    throw Refused{"Service: expected \"Object.Sub.DataType.S|O\", function, function; got " +
+                  std::to_string(fields.size()) + " field(s)"};
+  }
+  Service service = service_name(fields[0]);
+  const bool subject = service.name.back() == 'S';
+  service.first =
+      function_name(fields[1], true, subject ? "Service: control function" : "Service: connect function");
+  service.second =
+      function_name(fields[2], true, subject ? "Service: ready function" : "Service: notify function");
+  std::vector<Service>& list = subject ? config.subjects : config.observers;
+  for (const Service& other : list) {
+    if (other.name == service.name) throw Refused{"Service: '" + service.name + "' given twice"};
+    if (other.sub == service.sub) {
+      throw Refused{std::string("Service: ") + (subject ? "sbj" : "obs") + service.sub +
+                    " would be defined twice"};
+    }
+  }
+  list.push_back(service);
+}
+
+// NumOfOSubject or NumOfOObserver: a count, given once.
+void parse_count(const std::string& key, const std::string& value, int number, int& declared, int& line) {
+  if (declared >= 0) throw Refused{key + " given twice"};
+  declared = count_value(value, key);
+  line = number;
+}
+
+void parse_line(const std::string& raw, int number, Config& config) {
+  const std::string line = strip_comment(raw);
   if (line.empty()) return;
   const std::size_t colon = line.find(':');
   if (colon == std::string::npos) throw Refused{"expected 'Key : value', got '" + line + "'"};
@@ -118,51 +176,11 @@ void parse_line(const std::string& raw, int number, Config& config) {
     config.object = value;
     config.object_line = number;
   } else if (key == "NumOfOSubject" || key == "NumOfSubject") {
-    if (config.declared_subjects >= 0) throw Refused{key + " given twice"};
-    config.declared_subjects = count_value(value, key);
-    config.subjects_line = number;
+    parse_count(key, value, number, config.declared_subjects, config.subjects_line);
   } else if (key == "NumOfOObserver" || key == "NumOfObserver") {
-    if (config.declared_observers >= 0) throw Refused{key + " given twice"};
-    config.declared_observers = count_value(value, key);
-    config.observers_line = number;
+    parse_count(key, value, number, config.declared_observers, config.observers_line);
   } else if (key == "Service") {
-    const std::vector<std::string> fields = split(value, ',');
-    if (fields.size() != 3) {
-      throw Refused{"Service: expected \"Object.Sub.DataType.S|O\", function, function; got " +
-                    std::to_string(fields.size()) + " field(s)"};
-    }
-    const std::string quoted_name = trim(fields[0]);
-    if (quoted_name.size() < 3 || quoted_name.front() != '"' || quoted_name.back() != '"') {
-      throw Refused{"Service: the service name must be in double quotes"};
-    }
-    Service service;
-    service.name = quoted_name.substr(1, quoted_name.size() - 2);
-    const std::vector<std::string> parts = split(service.name, '.');
-    if (parts.size() != 4) {
-      throw Refused{"Service: '" + service.name + "' is not Object.Sub.DataType.S or .O (4 fields)"};
-    }
-    for (const std::string& part : parts) {
-      if (!identifier(part))
-        throw Refused{"Service: '" + service.name + "' has an empty or non-identifier field"};
-    }
-    if (parts[3] != "S" && parts[3] != "O") {
-      throw Refused{"Service: '" + service.name + "' ends neither in .S (subject) nor .O (observer)"};
-    }
-    service.sub = parts[1];
-    const bool subject = parts[3] == "S";
-    service.first =
-        function_name(fields[1], true, subject ? "Service: control function" : "Service: connect function");
-    service.second =
-        function_name(fields[2], true, subject ? "Service: ready function" : "Service: notify function");
-    std::vector<Service>& list = subject ? config.subjects : config.observers;
-    for (const Service& other : list) {
-      if (other.name == service.name) throw Refused{"Service: '" + service.name + "' given twice"};
-      if (other.sub == service.sub) {
-        throw Refused{std::string("Service: ") + (subject ? "sbj" : "obs") + service.sub +
-                      " would be defined twice"};
-      }
-    }
-    list.push_back(service);
+    parse_service(value, config);
   } else if (key == "Extra") {
     const std::string name = function_name(value, false, "Extra");
     for (const std::string& other : config.extras) {
@@ -264,6 +282,45 @@ std::string stub_h(const Config& c) {
   return out.str();
 }
 
+// One of the stub's entry tables (k<Type>[]), each entry a function that calls the
+// object's member for that service, or 0 where stub.cfg says null.
+struct EntryTable {
+  const char* type;    // openr_host::ControlFn ...
+  const char* prefix;  // the calling functions' names: <prefix>_<service>
+  const char* event;   // the member's argument type
+  const char* result;  // its result type
+  bool first;          // the Control/Connect member, else the Ready/Notify one
+};
+
+void write_table(std::ostringstream& out, const std::string& object, const EntryTable& table,
+                 const std::vector<Service>& services) {
+  std::string entries;
+  for (std::size_t i = 0; i < services.size(); ++i) {
+    const std::string& fn = table.first ? services[i].first : services[i].second;
+    if (fn.empty()) {
+      entries += "0, ";
+      continue;
+    }
+    const std::string name = std::string(table.prefix) + "_" + std::to_string(i);
+    out << table.result << " " << name << "(OObject& o, const " << table.event << "& e) { "
+        << (std::string(table.result) == "void" ? "" : "return ") << "static_cast<" << object << "&>(o)."
+        << fn << "(e); }\n";
+    entries += name + ", ";
+  }
+  out << "const openr_host::" << table.type << " k" << table.type << "[] = {" << entries << "};\n\n";
+}
+
+void write_extras(std::ostringstream& out, const Config& c) {
+  std::string extras;
+  for (std::size_t i = 0; i < c.extras.size(); ++i) {
+    out << "void extra_" << i << "(OObject& o, void* msg) { static_cast<" << c.object << "&>(o)."
+        << c.extras[i] << "(msg); }\n";
+    extras += "extra_" + std::to_string(i) + ", ";
+  }
+  out << "const openr_host::ExtraFn kExtraFn[] = {" << (extras.empty() ? std::string("0") : extras)
+      << "};\n\n";
+}
+
 std::string stub_cc(const Config& c) {
   const std::string& n = c.object;
   std::ostringstream out;
@@ -275,36 +332,12 @@ std::string stub_cc(const Config& c) {
       << "OObject* make() { return new " << n << "(); }\n"
       << "OSubject* subject_at(OObject& o, int i) { return static_cast<" << n << "&>(o).subject[i]; }\n"
       << "OObserver* observer_at(OObject& o, int i) { return static_cast<" << n << "&>(o).observer[i]; }\n\n";
-  auto table = [&](const char* type, const char* prefix, const char* event, const char* result,
-                   const std::vector<Service>& services, bool first) {
-    std::string entries;
-    for (std::size_t i = 0; i < services.size(); ++i) {
-      const std::string& fn = first ? services[i].first : services[i].second;
-      if (fn.empty()) {
-        entries += "0, ";
-        continue;
-      }
-      const std::string name = std::string(prefix) + "_" + std::to_string(i);
-      out << result << " " << name << "(OObject& o, const " << event << "& e) { "
-          << (std::string(result) == "void" ? "" : "return ") << "static_cast<" << n << "&>(o)." << fn
-          << "(e); }\n";
-      entries += name + ", ";
-    }
-    out << "const openr_host::" << type << " k" << type << "[] = {" << entries << "};\n\n";
-  };
-  table("ControlFn", "control", "OControlEvent", "OStatus", c.subjects, true);
-  table("ReadyFn", "ready", "OReadyEvent", "void", c.subjects, false);
-  table("ConnectFn", "connect", "OConnectEvent", "OStatus", c.observers, true);
-  table("NotifyFn", "notify", "ONotifyEvent", "void", c.observers, false);
-  std::string extras;
-  for (std::size_t i = 0; i < c.extras.size(); ++i) {
-    out << "void extra_" << i << "(OObject& o, void* msg) { static_cast<" << n << "&>(o)." << c.extras[i]
-        << "(msg); }\n";
-    extras += "extra_" + std::to_string(i) + ", ";
-  }
-  out << "const openr_host::ExtraFn kExtraFn[] = {" << (extras.empty() ? std::string("0") : extras)
-      << "};\n\n"
-      << "}  // namespace\n\n"
+  write_table(out, n, {"ControlFn", "control", "OControlEvent", "OStatus", true}, c.subjects);
+  write_table(out, n, {"ReadyFn", "ready", "OReadyEvent", "void", false}, c.subjects);
+  write_table(out, n, {"ConnectFn", "connect", "OConnectEvent", "OStatus", true}, c.observers);
+  write_table(out, n, {"NotifyFn", "notify", "ONotifyEvent", "void", false}, c.observers);
+  write_extras(out, c);
+  out << "}  // namespace\n\n"
       << "const openr_host::ObjectType& " << n << "_object_type() {\n"
       << "  static const openr_host::ObjectType type = {objectName, make, numOfSubject, subjectService, "
          "kReadyFn,\n"

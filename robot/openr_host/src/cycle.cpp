@@ -53,40 +53,43 @@ void Connection::pop() {
 
 namespace {
 
+// Whether a command type's values each hold for a period of their own (ODataFormats.h).
+bool has_period(ODataType type) {
+  return type == odataLED_COMMAND2 || type == odataLED_COMMAND3 || type == odataJOINT_COMMAND4;
+}
+
+// How many 8 ms frames value f of a command with periods holds: its period, at least one.
+int value_period(const OCommandInfo& info, const OCommandData& data, int f) {
+  word period = 1;
+  if (info.type == odataLED_COMMAND2)
+    period = reinterpret_cast<const OLEDCommandValue2*>(data.value)[f].period;
+  if (info.type == odataLED_COMMAND3)
+    period = reinterpret_cast<const OLEDCommandValue3*>(data.value)[f].period;
+  if (info.type == odataJOINT_COMMAND4)
+    period = reinterpret_cast<const OJointCommandValue4*>(data.value)[f].period;
+  return std::max<int>(period, 1);
+}
+
+int value_count(const OCommandInfo& info) {
+  return static_cast<int>(std::min<std::size_t>(info.numFrames, ocommandMAX_FRAMES));
+}
+
 // How many 8 ms frames one command of a vector lasts: numFrames frames, each held for
 // its period where the type has one.
 int command_frames(const OCommandInfo& info, const OCommandData& data) {
-  const int n = static_cast<int>(std::min<std::size_t>(info.numFrames, ocommandMAX_FRAMES));
-  if (info.type != odataLED_COMMAND2 && info.type != odataLED_COMMAND3 && info.type != odataJOINT_COMMAND4)
-    return n;
+  const int n = value_count(info);
+  if (!has_period(info.type)) return n;
   int total = 0;
-  for (int f = 0; f < n; ++f) {
-    word period = 1;
-    if (info.type == odataLED_COMMAND2)
-      period = reinterpret_cast<const OLEDCommandValue2*>(data.value)[f].period;
-    if (info.type == odataLED_COMMAND3)
-      period = reinterpret_cast<const OLEDCommandValue3*>(data.value)[f].period;
-    if (info.type == odataJOINT_COMMAND4)
-      period = reinterpret_cast<const OJointCommandValue4*>(data.value)[f].period;
-    total += std::max<int>(period, 1);
-  }
+  for (int f = 0; f < n; ++f) total += value_period(info, data, f);
   return total;
 }
 
 // Which of a command's values plays at frame `at` of its vector; -1 past its end.
 int value_at(const OCommandInfo& info, const OCommandData& data, int at) {
-  const int n = static_cast<int>(std::min<std::size_t>(info.numFrames, ocommandMAX_FRAMES));
-  if (info.type != odataLED_COMMAND2 && info.type != odataLED_COMMAND3 && info.type != odataJOINT_COMMAND4)
-    return at < n ? at : -1;
+  const int n = value_count(info);
+  if (!has_period(info.type)) return at < n ? at : -1;
   for (int f = 0; f < n; ++f) {
-    word period = 1;
-    if (info.type == odataLED_COMMAND2)
-      period = reinterpret_cast<const OLEDCommandValue2*>(data.value)[f].period;
-    if (info.type == odataLED_COMMAND3)
-      period = reinterpret_cast<const OLEDCommandValue3*>(data.value)[f].period;
-    if (info.type == odataJOINT_COMMAND4)
-      period = reinterpret_cast<const OJointCommandValue4*>(data.value)[f].period;
-    at -= std::max<int>(period, 1);
+    at -= value_period(info, data, f);
     if (at < 0) return f;
   }
   return -1;
@@ -192,6 +195,94 @@ std::size_t sound_bytes_per_frame(const OSoundInfo& info) {
   return rate * bytes * channels * klopfdog::ers7::kFrameMs / 1000;
 }
 
+// The sensor vector this cycle fills (one no object holds), stamped with its first frame.
+RCRegion* next_sensor_region(Impl& impl, longword first_frame) {
+  RCRegion* sensors = free_region(impl.sensor_regions);
+  if (sensors == nullptr) sensors = impl.sensor_regions[0];  // an object holds them all: reuse the oldest
+  auto* vector = reinterpret_cast<OSensorFrameVectorData*>(sensors->Base());
+  for (std::size_t i = 0; i < vector->vectorInfo.numData; ++i)
+    vector->GetInfo(static_cast<int>(i))->frameNumber = first_frame;
+  return sensors;
+}
+
+// Frame `number` of a connection's playing buffer (after its vectorInfo.wait) into `out`;
+// true when that was the buffer's last frame and it has left the queue.
+bool play_buffer_frame(Connection& connection, longword number, EffectorFrame& out) {
+  auto* vector = reinterpret_cast<OCommandVectorData*>(connection.queue[0]->Base());
+  if (connection.wait_left < 0) connection.wait_left = static_cast<int>(vector->vectorInfo.wait);
+  if (connection.wait_left > 0) {
+    --connection.wait_left;
+    return false;
+  }
+  if (connection.frame == 0) {
+    for (std::size_t i = 0; i < vector->vectorInfo.numData; ++i)
+      vector->GetInfo(static_cast<int>(i))->frameNumber = number;
+  }
+  play_commands(*vector, connection.frame, out);
+  connection.played = true;
+  if (++connection.frame < vector_frames(*vector)) return false;
+  connection.pop();
+  return true;
+}
+
+// The effector's frame `number` into impl.effector_frame, from every connection's playing
+// buffer; the buffers it finished join impl.completed. True when a connection that has
+// played before had nothing to play (an underrun).
+bool play_effector_frame(Impl& impl, longword number, int& completed_count) {
+  impl.effector_frame.joint_commanded.fill(false);
+  bool underrun = false;
+  for (Connection* connection : impl.at(SystemService::kEffector)) {
+    if (connection->queued == 0) {
+      underrun |= connection->played;
+      continue;
+    }
+    if (play_buffer_frame(*connection, number, impl.effector_frame) &&
+        completed_count < static_cast<int>(impl.completed.size()))
+      impl.completed[static_cast<std::size_t>(completed_count++)] = connection;
+  }
+  return underrun;
+}
+
+void ready_completed(Impl& impl, int completed_count) {
+  for (int i = 0; i < completed_count; ++i) ready(impl, *impl.completed[static_cast<std::size_t>(i)]);
+}
+
+// The camera's image of the cycle's last frame, when an image observer is ready and no
+// object still holds the last one; true when one was taken.
+bool capture_image(Impl& impl, OVirtualRobotComm& robot, longword last_frame) {
+  bool image_wanted = false;
+  for (Connection* connection : impl.at(SystemService::kImage)) image_wanted |= connection->observer_ready;
+  if (!image_wanted || impl.image_region->NumberOfReference() != 1) return false;
+  auto* image = reinterpret_cast<OFbkImageVectorData*>(impl.image_region->Base());
+  if (!robot.capture(*image, static_cast<std::uint16_t>(impl.field_counter + 1))) return false;
+  ++impl.field_counter;
+  write_tags(*image, impl.field_counter);
+  for (std::size_t layer = 0; layer < image->vectorInfo.numData; ++layer)
+    image->GetInfo(static_cast<int>(layer))->frameNumber = last_frame;
+  return true;
+}
+
+// The sensor vector to every ready sensor observer; gives how many were not ready.
+long notify_sensors(Impl& impl, RCRegion* sensors) {
+  long withheld = 0;
+  for (Connection* connection : impl.at(SystemService::kSensor)) {
+    if (connection->observer_ready) {
+      notify(impl, *connection, sensors);
+    } else {
+      ++withheld;
+    }
+  }
+  return withheld;
+}
+
+// Idle effector connections that were never fed ask again every 32 ms while ready.
+void ready_idle_effectors(Impl& impl) {
+  for (Connection* connection : impl.at(SystemService::kEffector)) {
+    if (connection->queued == 0 && !connection->played && connection->observer_ready)
+      ready(impl, *connection);
+  }
+}
+
 }  // namespace
 
 void Runtime::play_speaker_frame() {
@@ -239,45 +330,15 @@ void Runtime::cycle() {
   Impl& impl = *impl_;
   poll_network(0);
   dispatch_messages(impl);
-  RCRegion* sensors = free_region(impl.sensor_regions);
-  if (sensors == nullptr) sensors = impl.sensor_regions[0];  // an object holds them all: reuse the oldest
-  auto* sensor_vector = reinterpret_cast<OSensorFrameVectorData*>(sensors->Base());
   const longword first_frame = static_cast<longword>(impl.frame_number + 1);
-  for (std::size_t i = 0; i < sensor_vector->vectorInfo.numData; ++i) {
-    sensor_vector->GetInfo(static_cast<int>(i))->frameNumber = first_frame;
-  }
-  auto& effectors = impl.system[static_cast<int>(SystemService::kEffector)];
-  auto& completed = impl.completed;  // connections whose buffer ended with this cycle's last frame
-  int completed_count = 0;
+  RCRegion* sensors = next_sensor_region(impl, first_frame);
+  auto* sensor_vector = reinterpret_cast<OSensorFrameVectorData*>(sensors->Base());
+  int completed_count = 0;  // buffers in impl.completed: those that ended with this cycle's last frame
   bool underrun = false;
   for (int k = 0; k < klopfdog::ers7::kFramesPerUpdate; ++k) {
     const longword number = first_frame + static_cast<longword>(k);
-    EffectorFrame& frame = impl.effector_frame;
-    frame.joint_commanded.fill(false);
-    for (Connection* connection : effectors) {
-      if (connection->queued == 0) {
-        underrun |= connection->played;
-        continue;
-      }
-      auto* vector = reinterpret_cast<OCommandVectorData*>(connection->queue[0]->Base());
-      if (connection->wait_left < 0) connection->wait_left = static_cast<int>(vector->vectorInfo.wait);
-      if (connection->wait_left > 0) {
-        --connection->wait_left;
-        continue;
-      }
-      if (connection->frame == 0) {
-        for (std::size_t i = 0; i < vector->vectorInfo.numData; ++i)
-          vector->GetInfo(static_cast<int>(i))->frameNumber = number;
-      }
-      play_commands(*vector, connection->frame, frame);
-      connection->played = true;
-      if (++connection->frame >= vector_frames(*vector)) {
-        connection->pop();
-        if (completed_count < static_cast<int>(completed.size()))
-          completed[static_cast<std::size_t>(completed_count++)] = connection;
-      }
-    }
-    robot_->play_frame(frame, power_, *sensor_vector, k);
+    underrun |= play_effector_frame(impl, number, completed_count);
+    robot_->play_frame(impl.effector_frame, power_, *sensor_vector, k);
     head_ir_turns(impl, *sensor_vector, k, number);
     impl.latest_sensors = sensor_vector;
     impl.latest_sample = k;
@@ -287,7 +348,7 @@ void Runtime::cycle() {
     // The buffers this frame finished: Ready now, once the frame is out; those that end
     // with the cycle's last frame wait for the sensor vector (below).
     if (k + 1 < klopfdog::ers7::kFramesPerUpdate) {
-      for (int i = 0; i < completed_count; ++i) ready(impl, *completed[static_cast<std::size_t>(i)]);
+      ready_completed(impl, completed_count);
       completed_count = 0;
     }
   }
@@ -296,41 +357,16 @@ void Runtime::cycle() {
   // on the robot the camera is hardware beside the CPU, and here its render (about 1 ms)
   // would otherwise hold up what an object does next, e.g. the PC's answer to the sensor
   // frame the object has just sent (the round trip's tail, docs/protocol.md).
-  auto& images = impl.system[static_cast<int>(SystemService::kImage)];
-  const auto capture_image = [&]() -> bool {
-    bool image_wanted = false;
-    for (Connection* connection : images) image_wanted |= connection->observer_ready;
-    if (!image_wanted || impl.image_region->NumberOfReference() != 1) return false;
-    auto* image = reinterpret_cast<OFbkImageVectorData*>(impl.image_region->Base());
-    if (!robot_->capture(*image, static_cast<std::uint16_t>(impl.field_counter + 1))) return false;
-    ++impl.field_counter;
-    write_tags(*image, impl.field_counter);
-    for (std::size_t layer = 0; layer < image->vectorInfo.numData; ++layer)
-      image->GetInfo(static_cast<int>(layer))->frameNumber =
-          first_frame + klopfdog::ers7::kFramesPerUpdate - 1;
-    return true;
-  };
-  const bool captured = capture_image();
-  for (Connection* connection : impl.system[static_cast<int>(SystemService::kSensor)]) {
-    if (connection->observer_ready) {
-      notify(impl, *connection, sensors);
-    } else {
-      ++sensor_withheld_;
-    }
-  }
-  for (Connection* connection : images) {
+  const bool captured = capture_image(impl, *robot_, first_frame + klopfdog::ers7::kFramesPerUpdate - 1);
+  sensor_withheld_ += notify_sensors(impl, sensors);
+  for (Connection* connection : impl.at(SystemService::kImage)) {
     if (captured && connection->observer_ready) notify(impl, *connection, impl.image_region);
   }
   deliver_mic(first_frame);
   // The buffers that ended with the last frame: their Ready comes after the sensor
   // vector of the same 32 ms, so an object answers them knowing the latest frame.
-  for (int i = 0; i < completed_count; ++i) ready(impl, *completed[static_cast<std::size_t>(i)]);
-  // Idle effector connections that were never fed ask again every 32 ms while ready.
-  for (Connection* connection : effectors) {
-    if (connection->queued == 0 && !connection->played && connection->observer_ready && cycle_ > 0) {
-      ready(impl, *connection);
-    }
-  }
+  ready_completed(impl, completed_count);
+  if (cycle_ > 0) ready_idle_effectors(impl);
   watch_power();
   dispatch_messages(impl);
   ++cycle_;

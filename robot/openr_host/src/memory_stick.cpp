@@ -272,6 +272,81 @@ void check_type(const ObjectType& t, const std::string& path, const std::string&
   }
 }
 
+// A CONNECT.CFG line's two services, checked alone: a subject then an observer, both well
+// formed, of one data type. `at` is the file:line for the error.
+Wire parse_wire(const std::string& line, int number, const std::string& at) {
+  std::istringstream words(line);
+  Wire wire;
+  wire.line = number;
+  std::string extra;
+  if (!(words >> wire.subject_name >> wire.observer_name) || (words >> extra))
+    throw StickError(at + "expected two services, \"SUBJECT OBSERVER\": '" + line + "'");
+  for (const std::string* name : {&wire.subject_name, &wire.observer_name}) {
+    if (!well_formed_service(*name))
+      throw StickError(at + "'" + *name + "' is not a service (OBJECT.NAME.DATATYPE.S or .O)");
+  }
+  if (!ends_with(wire.subject_name, ".S"))
+    throw StickError(at + "the first service must be a subject (.S): '" + wire.subject_name + "'");
+  if (!ends_with(wire.observer_name, ".O"))
+    throw StickError(at + "the second service must be an observer (.O): '" + wire.observer_name + "'");
+  if (data_type(wire.subject_name) != data_type(wire.observer_name)) {
+    throw StickError(at + "data types differ: the subject sends " + data_type(wire.subject_name) +
+                     ", the observer takes " + data_type(wire.observer_name));
+  }
+  return wire;
+}
+
+// An object type's subject (or observer) services.
+int service_count(const ObjectType& type, bool subject) { return subject ? type.subjects : type.observers; }
+const char* const* service_names(const ObjectType& type, bool subject) {
+  return subject ? type.subject_services : type.observer_services;
+}
+
+// The end a service names: a system service or an object's; false when none has it.
+bool find_end(const std::string& name, bool subject, const std::vector<const ObjectType*>& types,
+              WireEnd* end) {
+  for (int s = 0; s < static_cast<int>(SystemService::kCount); ++s) {
+    if (name == kSystemServiceNames[s]) {
+      end->system = static_cast<SystemService>(s);
+      return true;
+    }
+  }
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    const char* const* names = service_names(*types[t], subject);
+    for (int i = 0; i < service_count(*types[t], subject); ++i) {
+      if (name == names[i]) {
+        end->object = static_cast<int>(t);
+        end->service = i;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Why no end has the service: its object is a system object without it, an object on the
+// stick without it, or no object at all.
+[[noreturn]] void refuse_unknown_service(const std::string& name, bool subject,
+                                         const std::vector<const ObjectType*>& types, const std::string& at) {
+  const std::string object = split(name, '.')[0];
+  if (object == "OVirtualRobotComm" || object == "OVirtualRobotAudioComm")
+    throw StickError(at + object + " has no service " + name);
+  for (const ObjectType* type : types) {
+    const char* const* names = service_names(*type, subject);
+    for (int i = 0; i < service_count(*type, subject); ++i) {
+      if (split(names[i], '.')[0] == object)
+        throw StickError(at + "unknown service " + name + ": no object on the stick declares it");
+    }
+  }
+  throw StickError(at + "unknown object " + object + " in " + name +
+                   ": no object on the stick has it (OBJECT.CFG), and it is no system object");
+}
+
+void resolve_end(const std::string& name, bool subject, const std::vector<const ObjectType*>& types,
+                 const std::string& at, WireEnd* end) {
+  if (!find_end(name, subject, types, end)) refuse_unknown_service(name, subject, types, at);
+}
+
 }  // namespace
 
 const char* system_service_name(SystemService service) {
@@ -289,58 +364,9 @@ std::vector<Wire> read_connect_cfg(const std::string& path, const std::vector<co
     const std::string line = clean(text);
     if (line.empty()) continue;
     const std::string at = where(path, number);
-    std::istringstream words(line);
-    Wire wire;
-    wire.line = number;
-    std::string extra;
-    if (!(words >> wire.subject_name >> wire.observer_name) || (words >> extra))
-      throw StickError(at + "expected two services, \"SUBJECT OBSERVER\": '" + line + "'");
-    for (const std::string* name : {&wire.subject_name, &wire.observer_name}) {
-      if (!well_formed_service(*name))
-        throw StickError(at + "'" + *name + "' is not a service (OBJECT.NAME.DATATYPE.S or .O)");
-    }
-    if (!ends_with(wire.subject_name, ".S"))
-      throw StickError(at + "the first service must be a subject (.S): '" + wire.subject_name + "'");
-    if (!ends_with(wire.observer_name, ".O"))
-      throw StickError(at + "the second service must be an observer (.O): '" + wire.observer_name + "'");
-    if (data_type(wire.subject_name) != data_type(wire.observer_name)) {
-      throw StickError(at + "data types differ: the subject sends " + data_type(wire.subject_name) +
-                       ", the observer takes " + data_type(wire.observer_name));
-    }
-    auto resolve = [&](const std::string& name, bool subject, WireEnd* end) {
-      for (int s = 0; s < static_cast<int>(SystemService::kCount); ++s) {
-        if (name == kSystemServiceNames[s]) {
-          end->system = static_cast<SystemService>(s);
-          return;
-        }
-      }
-      for (std::size_t t = 0; t < types.size(); ++t) {
-        const int count = subject ? types[t]->subjects : types[t]->observers;
-        const char* const* names = subject ? types[t]->subject_services : types[t]->observer_services;
-        for (int i = 0; i < count; ++i) {
-          if (name == names[i]) {
-            end->object = static_cast<int>(t);
-            end->service = i;
-            return;
-          }
-        }
-      }
-      const std::string object = split(name, '.')[0];
-      if (object == "OVirtualRobotComm" || object == "OVirtualRobotAudioComm")
-        throw StickError(at + object + " has no service " + name);
-      for (const ObjectType* type : types) {
-        const int count = subject ? type->subjects : type->observers;
-        const char* const* names = subject ? type->subject_services : type->observer_services;
-        for (int i = 0; i < count; ++i) {
-          if (split(names[i], '.')[0] == object)
-            throw StickError(at + "unknown service " + name + ": no object on the stick declares it");
-        }
-      }
-      throw StickError(at + "unknown object " + object + " in " + name +
-                       ": no object on the stick has it (OBJECT.CFG), and it is no system object");
-    };
-    resolve(wire.subject_name, true, &wire.subject);
-    resolve(wire.observer_name, false, &wire.observer);
+    Wire wire = parse_wire(line, number, at);
+    resolve_end(wire.subject_name, true, types, at, &wire.subject);
+    resolve_end(wire.observer_name, false, types, at, &wire.observer);
     if (wire.subject.is_system() && wire.observer.is_system())
       throw StickError(at + "both ends are system services");
     for (const Wire& w : wires) {
@@ -397,6 +423,83 @@ std::string map_object_path(const char* path) {
   return resolve_ms_path(g_root, p);
 }
 
+namespace {
+
+// An OBJECT.CFG line's object, checked before it is loaded: an ELF shared object of the
+// host's ABI, tagged by the host SDK's mkbin, with the stub's well-known entry.
+void check_object(const std::vector<unsigned char>& bytes, const std::string& line, const std::string& at) {
+  check_elf(bytes, line, at);
+  const auto tag = dynamic_symbol(bytes, "openr_host_abi", true);
+  if (!tag)
+    throw StickError(at + line + " has no ABI tag (openr_host_abi): not linked by the host SDK's mkbin");
+  if (*tag != OPENR_HOST_ABI) {
+    throw StickError(at + line + " is built for another ABI: '" + *tag + "', this emulator runs '" +
+                     OPENR_HOST_ABI + "' objects (rebuild it with this host SDK)");
+  }
+  if (!dynamic_symbol(bytes, "openr_host_object_type", false))
+    throw StickError(at + line + " has no openr_host_object_type: its stub is not the host stubgen2's");
+}
+
+// dlopen of the object's bytes, from a private copy that is gone once it is mapped.
+void* load_object(const std::vector<unsigned char>& bytes, const std::string& line, const std::string& at) {
+  const std::string temp = write_temp(bytes, at);
+  void* handle = dlopen(temp.c_str(), RTLD_NOW | RTLD_LOCAL);
+  unlink(temp.c_str());  // the mapping stays; nothing is left behind
+  if (handle == nullptr) {
+    const char* error = dlerror();
+    throw StickError(at + line + " does not load: " + (error != nullptr ? error : "dlopen failed"));
+  }
+  return handle;
+}
+
+// The object type a loaded object's stub gives, checked.
+const ObjectType& object_type_of(void* handle, const std::string& line, const std::string& at) {
+  auto entry = reinterpret_cast<ObjectTypeEntry>(dlsym(handle, "openr_host_object_type"));
+  if (entry == nullptr)
+    throw StickError(at + line + " has no openr_host_object_type: its stub is not the host stubgen2's");
+  const ObjectType* type = entry();
+  if (type == nullptr) throw StickError(at + line + ": openr_host_object_type gives no object type");
+  check_type(*type, line, at);
+  return *type;
+}
+
+// Service s of an object type, its subjects first and then its observers.
+const char* service_at(const ObjectType& type, int s) {
+  return s < type.subjects ? type.subject_services[s] : type.observer_services[s - type.subjects];
+}
+
+// No two objects on a stick declare the same service.
+void check_services_unique(const ObjectType& type, const std::vector<const ObjectType*>& loaded,
+                           const std::vector<std::string>& paths, const std::string& line,
+                           const std::string& at) {
+  for (std::size_t t = 0; t < loaded.size(); ++t) {
+    const ObjectType& other = *loaded[t];
+    for (int s = 0; s < type.subjects + type.observers; ++s) {
+      const char* name = service_at(type, s);
+      for (int k = 0; k < other.subjects + other.observers; ++k) {
+        if (std::strcmp(name, service_at(other, k)) == 0)
+          throw StickError(at + line + " declares service " + name + ", as " + paths[t] + " does");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void MemoryStick::load(const std::string& line, const std::string& at) {
+  if (line.find_first_of(" \t") != std::string::npos || !starts_with_nocase(line, "/MS/") ||
+      ends_with(line, "/"))
+    throw StickError(at + "expected one object path under /MS/ a line: '" + line + "'");
+  const std::vector<unsigned char> bytes = read_object(resolve_ms_path(dir_, line), at);
+  check_object(bytes, line, at);
+  void* handle = load_object(bytes, line, at);
+  handles_.push_back(handle);
+  const ObjectType& type = object_type_of(handle, line, at);
+  check_services_unique(type, types_, paths_, line, at);
+  types_.push_back(&type);
+  paths_.push_back(line);
+}
+
 MemoryStick::MemoryStick(const std::string& dir) : dir_(dir) {
   if (find_nocase(dir, "OPEN-R").empty()) throw StickError(dir + ": no OPEN-R directory: not a memory stick");
   const std::string object_cfg = resolve_ms_path(dir, "/MS/OPEN-R/MW/CONF/OBJECT.CFG");
@@ -409,53 +512,7 @@ MemoryStick::MemoryStick(const std::string& dir) : dir_(dir) {
     while (std::getline(file, text)) {
       ++number;
       const std::string line = clean(text);
-      if (line.empty()) continue;
-      const std::string at = where(object_cfg, number);
-      if (line.find_first_of(" \t") != std::string::npos || !starts_with_nocase(line, "/MS/") ||
-          ends_with(line, "/"))
-        throw StickError(at + "expected one object path under /MS/ a line: '" + line + "'");
-      const std::string host_path = resolve_ms_path(dir, line);
-      const std::vector<unsigned char> bytes = read_object(host_path, at);
-      check_elf(bytes, line, at);
-      const auto tag = dynamic_symbol(bytes, "openr_host_abi", true);
-      if (!tag)
-        throw StickError(at + line + " has no ABI tag (openr_host_abi): not linked by the host SDK's mkbin");
-      if (*tag != OPENR_HOST_ABI) {
-        throw StickError(at + line + " is built for another ABI: '" + *tag + "', this emulator runs '" +
-                         OPENR_HOST_ABI + "' objects (rebuild it with this host SDK)");
-      }
-      if (!dynamic_symbol(bytes, "openr_host_object_type", false))
-        throw StickError(at + line + " has no openr_host_object_type: its stub is not the host stubgen2's");
-      const std::string temp = write_temp(bytes, at);
-      void* handle = dlopen(temp.c_str(), RTLD_NOW | RTLD_LOCAL);
-      unlink(temp.c_str());  // the mapping stays; nothing is left behind
-      if (handle == nullptr) {
-        const char* error = dlerror();
-        throw StickError(at + line + " does not load: " + (error != nullptr ? error : "dlopen failed"));
-      }
-      handles_.push_back(handle);
-      auto entry = reinterpret_cast<ObjectTypeEntry>(dlsym(handle, "openr_host_object_type"));
-      if (entry == nullptr)
-        throw StickError(at + line + " has no openr_host_object_type: its stub is not the host stubgen2's");
-      const ObjectType* type = entry();
-      if (type == nullptr) throw StickError(at + line + ": openr_host_object_type gives no object type");
-      check_type(*type, line, at);
-      for (std::size_t t = 0; t < types_.size(); ++t) {
-        for (int s = 0; s < type->subjects + type->observers; ++s) {
-          const bool subject = s < type->subjects;
-          const char* name =
-              subject ? type->subject_services[s] : type->observer_services[s - type->subjects];
-          const ObjectType& other = *types_[t];
-          for (int k = 0; k < other.subjects + other.observers; ++k) {
-            const char* theirs =
-                k < other.subjects ? other.subject_services[k] : other.observer_services[k - other.subjects];
-            if (std::strcmp(name, theirs) == 0)
-              throw StickError(at + line + " declares service " + name + ", as " + paths_[t] + " does");
-          }
-        }
-      }
-      types_.push_back(type);
-      paths_.push_back(line);
+      if (!line.empty()) load(line, where(object_cfg, number));
     }
     if (types_.empty()) throw StickError(object_cfg + ": lists no objects");
     read_connect_cfg(connect_cfg_, types_);

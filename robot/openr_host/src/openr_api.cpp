@@ -275,6 +275,24 @@ void put_gain(const openr_host::JointGain& g, word* pg, word* ig, word* dg, word
   if (ds != nullptr) *ds = g.d_shift;
 }
 
+// A gain call on one joint: recorded, and the gain it changes.
+openr_host::JointGain& recorded_gain(openr_host::CallKind kind, int joint) {
+  openr_host::Runtime& r = runtime();
+  r.record(kind, joint);
+  return r.power_state().gain[static_cast<std::size_t>(joint)];
+}
+
+openr_host::JointGain with_values(openr_host::JointGain g, word pg, word ig, word dg, word ps, word is,
+                                  word ds) {
+  g.p = pg;
+  g.i = ig;
+  g.d = dg;
+  g.p_shift = ps;
+  g.i_shift = is;
+  g.d_shift = ds;
+  return g;
+}
+
 template <typename Vector>
 Vector* new_vector(std::size_t elements, std::size_t info_size, std::size_t data_size, ODataType type,
                    MemoryRegionID* memID) {
@@ -372,9 +390,7 @@ OStatus DeleteSoundVectorData(MemoryRegionID memID) {
 
 OStatus EnableJointGain(OPrimitiveID primitiveID) {
   return for_joints(primitiveID, [](int joint) {
-    openr_host::Runtime& r = runtime();
-    r.record(openr_host::CallKind::kEnableJointGain, joint);
-    openr_host::JointGain& g = r.power_state().gain[static_cast<std::size_t>(joint)];
+    openr_host::JointGain& g = recorded_gain(openr_host::CallKind::kEnableJointGain, joint);
     g.touched = true;
     g.enabled = true;
     return oSUCCESS;
@@ -383,9 +399,7 @@ OStatus EnableJointGain(OPrimitiveID primitiveID) {
 
 OStatus DisableJointGain(OPrimitiveID primitiveID) {
   return for_joints(primitiveID, [](int joint) {
-    openr_host::Runtime& r = runtime();
-    r.record(openr_host::CallKind::kDisableJointGain, joint);
-    openr_host::JointGain& g = r.power_state().gain[static_cast<std::size_t>(joint)];
+    openr_host::JointGain& g = recorded_gain(openr_host::CallKind::kDisableJointGain, joint);
     g = openr_host::JointGain{};
     g.touched = true;
     return oSUCCESS;
@@ -394,16 +408,9 @@ OStatus DisableJointGain(OPrimitiveID primitiveID) {
 
 OStatus SetJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps, word is, word ds) {
   return for_joints(primitiveID, [=](int joint) {
-    openr_host::Runtime& r = runtime();
-    r.record(openr_host::CallKind::kSetJointGain, joint);
-    openr_host::JointGain& g = r.power_state().gain[static_cast<std::size_t>(joint)];
+    openr_host::JointGain& g = recorded_gain(openr_host::CallKind::kSetJointGain, joint);
     if (!g.enabled) return oGAIN_DISABLED;
-    g.p = pg;
-    g.i = ig;
-    g.d = dg;
-    g.p_shift = ps;
-    g.i_shift = is;
-    g.d_shift = ds;
+    g = with_values(g, pg, ig, dg, ps, is, ds);
     return oSUCCESS;
   });
 }
@@ -412,12 +419,7 @@ OStatus RegisterDefaultJointGain(OPrimitiveID primitiveID, word pg, word ig, wor
                                  word ds) {
   return for_joints(primitiveID, [=](int joint) {
     openr_host::JointGain& g = runtime().impl().default_gain[static_cast<std::size_t>(joint)];
-    g.p = pg;
-    g.i = ig;
-    g.d = dg;
-    g.p_shift = ps;
-    g.i_shift = is;
-    g.d_shift = ds;
+    g = with_values(g, pg, ig, dg, ps, is, ds);
     return oSUCCESS;
   });
 }

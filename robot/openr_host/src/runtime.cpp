@@ -136,6 +136,68 @@ OSensorFrameVectorData* new_sensor_vector(Impl& impl, MemoryRegionID* id, std::s
   return vector;
 }
 
+// The robot's buffers, made once: the sensor vectors and the camera's image vector.
+void make_robot_buffers(Impl& impl) {
+  for (RCRegion*& region : impl.sensor_regions) {
+    MemoryRegionID id;
+    std::size_t bytes;
+    OSensorFrameVectorData* vector = new_sensor_vector(impl, &id, &bytes);
+    region = new RCRegion(id, 0, vector, bytes);
+  }
+  MemoryRegionID id;
+  std::size_t bytes;
+  OFbkImageVectorData* vector = new_image_vector(
+      impl, static_cast<OPrimitiveID>(find_primitive("PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1")), &id, &bytes);
+  impl.image_region = new RCRegion(id, 0, vector, bytes);
+}
+
+// Ties a connection's end at an object to the subject or observer the object registered
+// in its DoInit; `at` is the CONNECT.CFG line for the error.
+void wire_object_end(Impl& impl, Connection& connection, const WireEnd& end, const std::string& name,
+                     bool subject, const std::string& at) {
+  ObjectRecord& record = impl.objects[static_cast<std::size_t>(end.object)];
+  const auto& registered = record.registered;
+  if (std::find(registered.begin(), registered.end(), name) == registered.end())
+    throw StickError(at + name + " was not registered in DoInit (REGISTER_ALL_ENTRY)");
+  if (subject) {
+    connection.subject_at = record.type->subject_at(*record.object, end.service);
+    if (connection.subject_at == nullptr) throw StickError(at + name + ": the object has no such subject");
+  } else {
+    connection.observer_at = record.type->observer_at(*record.object, end.service);
+    if (connection.observer_at == nullptr) throw StickError(at + name + ": the object has no such observer");
+  }
+}
+
+// A connection with a system service at one end: the object's end is the other, and the
+// service lists it (in CONNECT.CFG's order).
+void wire_system_end(Impl& impl, Connection& connection, const Wire& wire) {
+  const bool system_observes = !wire.subject.is_system();
+  const WireEnd& system = system_observes ? wire.observer : wire.subject;
+  const WireEnd& own = system_observes ? wire.subject : wire.observer;
+  connection.end = system.system;
+  connection.object = own.object;
+  connection.service = own.service;
+  // The effector and the speaker have room from the start.
+  if (system_observes) connection.observer_ready = true;
+  impl.system[static_cast<std::size_t>(system.system)].push_back(&connection);
+}
+
+// One line of CONNECT.CFG as a connection: each end an object's subject or observer or a
+// system service; several connections may share either end.
+void add_connection(Impl& impl, const Wire& wire, const std::string& connect_cfg) {
+  const std::string at = connect_cfg + ":" + std::to_string(wire.line) + ": ";
+  auto connection = std::make_unique<Connection>();
+  connection->subject = wire.subject;
+  connection->observer = wire.observer;
+  connection->line = wire.line;
+  if (!wire.subject.is_system())
+    wire_object_end(impl, *connection, wire.subject, wire.subject_name, true, at);
+  if (!wire.observer.is_system())
+    wire_object_end(impl, *connection, wire.observer, wire.observer_name, false, at);
+  if (wire.subject.is_system() || wire.observer.is_system()) wire_system_end(impl, *connection, wire);
+  impl.connections.push_back(std::move(connection));
+}
+
 }  // namespace
 
 void Runtime::init() {
@@ -157,60 +219,8 @@ void Runtime::init() {
     this->record(CallKind::kInit);
     impl.objects[o].object->Init(boot_event());
   }
-  // The robot's buffers, made once.
-  for (RCRegion*& region : impl.sensor_regions) {
-    MemoryRegionID id;
-    std::size_t bytes;
-    OSensorFrameVectorData* vector = new_sensor_vector(impl, &id, &bytes);
-    region = new RCRegion(id, 0, vector, bytes);
-  }
-  {
-    MemoryRegionID id;
-    std::size_t bytes;
-    OFbkImageVectorData* vector = new_image_vector(
-        impl, static_cast<OPrimitiveID>(find_primitive("PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1")), &id,
-        &bytes);
-    impl.image_region = new RCRegion(id, 0, vector, bytes);
-  }
-  // The wires: each end an object's subject or observer (registered in its DoInit) or a
-  // system service; several connections may share either end.
-  for (const Wire& wire : wires) {
-    const std::string at = config_.connect_cfg + ":" + std::to_string(wire.line) + ": ";
-    auto connection = std::make_unique<Connection>();
-    connection->subject = wire.subject;
-    connection->observer = wire.observer;
-    connection->line = wire.line;
-    auto object_end = [&](const WireEnd& end, const std::string& name, bool subject) {
-      ObjectRecord& record = impl.objects[static_cast<std::size_t>(end.object)];
-      const auto& registered = record.registered;
-      if (std::find(registered.begin(), registered.end(), name) == registered.end())
-        throw StickError(at + name + " was not registered in DoInit (REGISTER_ALL_ENTRY)");
-      if (subject) {
-        connection->subject_at = record.type->subject_at(*record.object, end.service);
-        if (connection->subject_at == nullptr)
-          throw StickError(at + name + ": the object has no such subject");
-      } else {
-        connection->observer_at = record.type->observer_at(*record.object, end.service);
-        if (connection->observer_at == nullptr)
-          throw StickError(at + name + ": the object has no such observer");
-      }
-    };
-    if (!wire.subject.is_system()) object_end(wire.subject, wire.subject_name, true);
-    if (!wire.observer.is_system()) object_end(wire.observer, wire.observer_name, false);
-    const WireEnd* system = wire.subject.is_system()    ? &wire.subject
-                            : wire.observer.is_system() ? &wire.observer
-                                                        : nullptr;
-    if (system != nullptr) {
-      const WireEnd& own = system == &wire.subject ? wire.observer : wire.subject;
-      connection->end = system->system;
-      connection->object = own.object;
-      connection->service = own.service;
-      // The effector and the speaker have room from the start.
-      if (system == &wire.observer) connection->observer_ready = true;
-      impl.system[static_cast<std::size_t>(system->system)].push_back(connection.get());
-    }
-    impl.connections.push_back(std::move(connection));
-  }
+  make_robot_buffers(impl);
+  for (const Wire& wire : wires) add_connection(impl, wire, config_.connect_cfg);
 }
 
 void Runtime::start() {

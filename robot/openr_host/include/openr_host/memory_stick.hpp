@@ -71,6 +71,8 @@ class MemoryStick {
   const std::vector<std::string>& object_paths() const { return paths_; }  // OBJECT.CFG's, in order
 
  private:
+  void load(const std::string& line, const std::string& at);  // one OBJECT.CFG line's object, checked
+
   std::string dir_;
   std::string connect_cfg_;
   std::vector<const ObjectType*> types_;
