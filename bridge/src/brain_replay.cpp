@@ -15,6 +15,12 @@ namespace klopfdog::bridge {
 
 namespace {
 
+template <class Message>
+void append_encoded(EncodedMessages& to, const Message& message) {
+  auto& bytes = to.emplace_back(static_cast<std::size_t>(message.getEncodedSize()));
+  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+}
+
 // Keeps what a live brain would have published, encoded.
 class RecordingSink final : public BrainSink {
  public:
@@ -23,10 +29,11 @@ class RecordingSink final : public BrainSink {
   void attach(const core::Network& network) { network_ = &network; }
 
   void stimulus_event(const lcmt_stimulus_event&) noexcept override {}
-  void action_command(const lcmt_action_command&) noexcept override {}
+  void action_command(const lcmt_action_command& message) noexcept override {
+    append_encoded(result_.replayed_commands, message);
+  }
   void brain_state(const lcmt_brain_state& message) noexcept override {
-    auto& bytes = result_.replayed.emplace_back(static_cast<std::size_t>(message.getEncodedSize()));
-    message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    append_encoded(result_.replayed_states, message);
     if (trace_ && network_) core::write_trace_row(*trace_, message.step, *network_, config_);
   }
 
@@ -53,6 +60,15 @@ Log open_log(const std::string& path) {
   return log;
 }
 
+std::string channel_of(const lcm_eventlog_event_t& event) {
+  return {event.channel, static_cast<std::size_t>(event.channellen)};
+}
+
+std::vector<std::uint8_t> bytes_of(const lcm_eventlog_event_t& event) {
+  const auto* data = static_cast<const std::uint8_t*>(event.data);
+  return {data, data + event.datalen};
+}
+
 // One accepted install of a study session: what was installed, after which frame.
 struct Install {
   std::int64_t after_frame_number;
@@ -67,8 +83,7 @@ std::vector<Install> installs_in(const std::string& path, const Channels& channe
   prepare(answer);
   while (Event event{lcm_eventlog_read_next_event(log.get())}) {
     const char* problem = nullptr;
-    if (std::string(event->channel, static_cast<std::size_t>(event->channellen)) !=
-            channels.brain_installed ||
+    if (channel_of(*event) != channels.brain_installed ||
         decode_checked(event->data, static_cast<std::size_t>(event->datalen), answer, problem) !=
             Verdict::kAccepted ||
         !answer.accepted) {
@@ -88,9 +103,25 @@ std::vector<Install> installs_in(const std::string& path, const Channels& channe
   return installs;
 }
 
-std::int64_t frame_number_of_state(const lcm_eventlog_event_t& event) {
-  lcmt_brain_state state;
-  return state.decode(event.data, 0, event.datalen) >= 0 ? state.frame_number : -1;
+// The frame a recorded brain state or action command answers; -1 when it does not decode.
+template <class Message>
+std::int64_t frame_number_of(const lcm_eventlog_event_t& event) {
+  Message message;
+  return message.decode(event.data, 0, event.datalen) >= 0 ? message.frame_number : -1;
+}
+
+// A recorded brain state or action command of a study session and the frame it answers.
+struct Answer {
+  std::int64_t frame;
+  std::vector<std::uint8_t> bytes;
+};
+
+// Only the answers to frames the log holds: a log cut while messages were in flight
+// may end with a frame whose answers it missed, or answers whose frame it missed.
+void keep_answers_up_to(std::vector<Answer>& answers, std::int64_t last_frame, EncodedMessages& to) {
+  for (auto& answer : answers) {
+    if (answer.frame <= last_frame) to.push_back(std::move(answer.bytes));
+  }
 }
 
 }  // namespace
@@ -116,27 +147,24 @@ ReplayResult replay_study_log(const std::string& log_path, const core::StudySets
   for (; next < installs.size() && installs[next].after_frame_number <= first_frame_after; ++next) {
     brain.select(installs[next].select);
   }
-  // Only the states of frames the log holds: a log cut while messages were in flight
-  // may end with a frame whose state it missed, or a state whose frame it missed.
-  std::vector<std::pair<std::int64_t, std::vector<std::uint8_t>>> states;
+  std::vector<Answer> states, commands;
   std::int64_t last_frame = -1;
   auto log = open_log(log_path);
   while (Event event{lcm_eventlog_read_next_event(log.get())}) {
-    const std::string channel(event->channel, static_cast<std::size_t>(event->channellen));
+    const auto channel = channel_of(*event);
     if (channel == channels.sensor_frame) {
       ++result.frames;
       if (!frames.accept(event->data, static_cast<std::size_t>(event->datalen))) ++result.frames_dropped;
       last_frame = std::max(last_frame, brain.active().last_frame_number());
-    } else if (channel == channels.brain_state) {
-      const auto frame = frame_number_of_state(*event);
-      const auto* data = static_cast<const std::uint8_t*>(event->data);
-      if (frame > first_frame_after)
-        states.emplace_back(frame, std::vector<std::uint8_t>(data, data + event->datalen));
+    } else if (channel == channels.brain_state || channel == channels.action_command) {
+      const bool state = channel == channels.brain_state;
+      const auto frame =
+          state ? frame_number_of<lcmt_brain_state>(*event) : frame_number_of<lcmt_action_command>(*event);
+      if (frame > first_frame_after) (state ? states : commands).push_back({frame, bytes_of(*event)});
     }
   }
-  for (auto& [frame, bytes] : states) {
-    if (frame <= last_frame) result.recorded.push_back(std::move(bytes));
-  }
+  keep_answers_up_to(states, last_frame, result.recorded_states);
+  keep_answers_up_to(commands, last_frame, result.recorded_commands);
   return result;
 }
 
@@ -153,28 +181,69 @@ ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& co
       nullptr, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { brain.on_frame(f); }, {},
       "klopfdog replay");
   while (Event event{lcm_eventlog_read_next_event(log.get())}) {
-    const std::string channel(event->channel, static_cast<std::size_t>(event->channellen));
+    const auto channel = channel_of(*event);
     if (channel == channels.sensor_frame) {
       ++result.frames;
-      if (!frames.accept(event->data, event->datalen)) ++result.frames_dropped;
+      if (!frames.accept(event->data, static_cast<std::size_t>(event->datalen))) ++result.frames_dropped;
     } else if (channel == channels.brain_state) {
-      const auto* data = static_cast<const std::uint8_t*>(event->data);
-      result.recorded.emplace_back(data, data + event->datalen);
+      result.recorded_states.push_back(bytes_of(*event));
+    } else if (channel == channels.action_command) {
+      result.recorded_commands.push_back(bytes_of(*event));
     }
   }
   return result;
 }
 
-std::string compare_brain_states(const ReplayResult& result) {
-  const auto common = std::min(result.replayed.size(), result.recorded.size());
+namespace {
+
+// "step S, frame F" of an encoded brain state, for a reader looking for it in the log.
+std::string describe_state(const std::vector<std::uint8_t>& bytes) {
+  lcmt_brain_state state;
+  if (state.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return "not a brain state";
+  return "step " + std::to_string(state.step) + ", frame " + std::to_string(state.frame_number);
+}
+
+// "sit at step S, frame F" of an encoded action command.
+std::string describe_command(const std::vector<std::uint8_t>& bytes) {
+  lcmt_action_command command;
+  if (command.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return "not an action command";
+  return command.action_name + " (" + std::to_string(command.action) + ") at step " +
+         std::to_string(command.step) + ", frame " + std::to_string(command.frame_number);
+}
+
+// "" when equal; otherwise the first message that differs, described from both sides.
+std::string first_difference(const std::string& what, const EncodedMessages& replayed,
+                             const EncodedMessages& recorded,
+                             std::string (*describe)(const std::vector<std::uint8_t>&)) {
+  const auto common = std::min(replayed.size(), recorded.size());
   for (std::size_t i = 0; i < common; ++i) {
-    if (result.replayed[i] != result.recorded[i]) return "brain state " + std::to_string(i) + " differs";
+    if (replayed[i] != recorded[i]) {
+      return what + " " + std::to_string(i) + " differs: the log's is " + describe(recorded[i]) +
+             ", the replay's " + describe(replayed[i]);
+    }
   }
-  if (result.replayed.size() != result.recorded.size()) {
-    return "the log holds " + std::to_string(result.recorded.size()) + " brain states, the replay made " +
-           std::to_string(result.replayed.size());
+  if (replayed.size() != recorded.size()) {
+    return "the log holds " + std::to_string(recorded.size()) + " " + what + "s, the replay made " +
+           std::to_string(replayed.size());
   }
   return "";
+}
+
+}  // namespace
+
+std::string check_replay(const ReplayResult& result, const Channels& channels) {
+  if (result.frames == 0)
+    return "the log holds no sensor frames on " + channels.sensor_frame + ": nothing to replay";
+  if (result.recorded_states.empty())
+    return "the log holds no brain states on " + channels.brain_state +
+           ": nothing to check the replay against";
+  auto difference =
+      first_difference("brain state", result.replayed_states, result.recorded_states, describe_state);
+  if (difference.empty()) {
+    difference = first_difference("action command", result.replayed_commands, result.recorded_commands,
+                                  describe_command);
+  }
+  return difference;
 }
 
 }  // namespace klopfdog::bridge

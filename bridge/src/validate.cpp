@@ -121,7 +121,7 @@ const char* validate(const lcmt_heartbeat& m) noexcept {
   if (m.watchdog < lcmt_heartbeat::WATCHDOG_NONE || m.watchdog > lcmt_heartbeat::WATCHDOG_TRIPPED)
     return "unknown watchdog state";
   if (m.last_frame_number < -1 || m.messages_received < 0 || m.dropped_malformed < 0 ||
-      m.dropped_invalid < 0) {
+      m.dropped_invalid < 0 || m.publish_failures < 0) {
     return "negative counter";
   }
   if (m.text.size() > kTextCapacity) return "text too long";

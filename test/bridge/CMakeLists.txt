@@ -33,6 +33,15 @@ klopfdog_bridge_gtest(test_bridge_brain_process
   LABELS bridge)
 add_dependencies(test_bridge_brain_process klopfdog-brain)
 
+# Replay checks on logs written here and on a session an older build recorded
+# (data/README.md); no LCM traffic.
+klopfdog_gtest(test_bridge_replay
+  SOURCES test_bridge_replay.cpp
+  LIBS klopfdog_brain_node klopfdog_brain_config
+  LABELS bridge)
+target_compile_definitions(test_bridge_replay PRIVATE KLOPFDOG_BRIDGE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(test_bridge_replay klopfdog-brain klopfdog-study-report klopfdog-plot-brain)
+
 # The brain process must not carry the simulator's libraries.
 add_test(NAME bridge.brain_links_no_simulator
          COMMAND sh -c "! ldd \"$0\" | grep -E 'libode|libOSMesa|libopencv|libGL[.]so'" $<TARGET_FILE:klopfdog-brain>)

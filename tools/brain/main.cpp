@@ -40,7 +40,8 @@ constexpr const char* kUsage =
     "  --dog NAME       prefix every channel with NAME/\n"
     "  --lcm-url URL    default $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0\n"
     "  --replay LOG     feed an lcm-logger log's sensor frames to a fresh brain and print its trace\n"
-    "  --check          with --replay: compare the brain states with those in the log, bit for bit\n";
+    "  --check          with --replay: compare the brain states and action commands with those in the log,\n"
+    "                   bit for bit (a log without sensor frames or brain states fails)\n";
 
 constexpr auto kIdleHeartbeat = std::chrono::milliseconds(100);
 
@@ -137,22 +138,28 @@ class WeightsSaver {
   bool started_ = false;
 };
 
+// Without --check, the trace of the fresh brain; with it, the verdict: exit 1 when
+// the log has nothing to check against or the replay differs from it.
 int replay(const Options& options, const core::BrainConfig* config, const core::StudySets* sets) {
   const bridge::Channels channels(options.dog);
   const auto result = sets ? bridge::replay_study_log(options.replay_log, *sets, channels)
                            : bridge::replay_log(options.replay_log, *config, channels, options.weights_path,
                                                 options.check ? nullptr : &std::cout);
   if (!options.check) return cli::kExitOk;
-  const auto difference = bridge::compare_brain_states(result);
-  if (!difference.empty()) {
-    std::fprintf(stderr,
-                 "klopfdog brain --replay: %s (the log holds %lld sensor frames, %lld dropped, and %zu brain "
-                 "states)\n",
-                 difference.c_str(), result.frames, result.frames_dropped, result.recorded.size());
+  const auto problem = bridge::check_replay(result, channels);
+  if (!problem.empty()) {
+    std::fprintf(
+        stderr,
+        "klopfdog brain --replay: %s (the log holds %lld sensor frames, %lld dropped, %zu brain states "
+        "and %zu action commands)\n",
+        problem.c_str(), result.frames, result.frames_dropped, result.recorded_states.size(),
+        result.recorded_commands.size());
     return cli::kExitFailure;
   }
-  std::printf("replay: %zu brain states from %lld sensor frames (%lld dropped), identical to the log\n",
-              result.replayed.size(), result.frames, result.frames_dropped);
+  std::printf(
+      "replay: %zu brain states and %zu action commands from %lld sensor frames (%lld dropped), identical to "
+      "the log\n",
+      result.replayed_states.size(), result.replayed_commands.size(), result.frames, result.frames_dropped);
   return cli::kExitOk;
 }
 
