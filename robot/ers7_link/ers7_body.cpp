@@ -16,6 +16,7 @@
 #include <iterator>
 #include <opencv2/core.hpp>
 #include <stdexcept>
+#include <system_error>
 
 #include "klopfdog/robot/motion.hpp"
 #include "klopfdog/robot/vision.hpp"
@@ -513,40 +514,76 @@ void Ers7Body::Link::send_due(Clock::time_point now) {
 
 Ers7Body::Ers7Body(Ers7BodyConfig config) : config_(std::move(config)) {}
 
-Ers7Body::~Ers7Body() { shutdown(); }
+// Shutting down from any state but shut down succeeds, so there is nothing to report.
+Ers7Body::~Ers7Body() {
+  if (health_ != hal::Health::kShutDown) static_cast<void>(shutdown());
+}
 
-void Ers7Body::configure() {
-  if (config_.key.size() < 16 || config_.key.size() > kMaxKeyBytes) {
-    throw std::runtime_error("the link key must be 16 to 64 bytes");
+namespace {
+
+// What is wrong with the configuration, or "" when nothing is.
+std::string config_problem(const Ers7BodyConfig& config) {
+  if (config.key.size() < 16 || config.key.size() > kMaxKeyBytes)
+    return "the link key must be 16 to 64 bytes";
+  const int s = config.camera_scale;
+  if (s != 1 && s != 2 && s != 4) return "camera scale must be 1, 2 or 4";
+  if (config.camera_fps < 0 || config.camera_fps > ers7::kCameraFps) return "camera fps 0..30";
+  return "";
+}
+
+}  // namespace
+
+hal::Result Ers7Body::configure() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kConfigure, health_); !refused.ok())
+    return refused;
+  if (const std::string problem = config_problem(config_); !problem.empty())
+    return hal::Result::failure(problem);
+  try {
+    link_ = std::make_unique<Link>(config_);
+  } catch (const std::exception& e) {
+    return hal::Result::error(std::string("cannot set up the link: ") + e.what());
   }
-  const int s = config_.camera_scale;
-  if (s != 1 && s != 2 && s != 4) throw std::runtime_error("camera scale must be 1, 2 or 4");
-  if (config_.camera_fps < 0 || config_.camera_fps > ers7::kCameraFps)
-    throw std::runtime_error("camera fps 0..30");
-  link_ = std::make_unique<Link>(config_);
   health_ = hal::Health::kConfigured;
+  return hal::Result::success();
 }
 
-void Ers7Body::start() {
-  if (!link_ || thread_.joinable()) return;
+hal::Result Ers7Body::start() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kStart, health_); !refused.ok())
+    return refused;
   link_->running = true;
-  thread_ = std::thread([this] { link_->run(); });
+  try {
+    thread_ = std::thread([this] { link_->run(); });
+  } catch (const std::system_error& e) {
+    link_->running = false;
+    return hal::Result::error(std::string("cannot start the link's thread: ") + e.what());
+  }
   health_ = hal::Health::kRunning;
+  return hal::Result::success();
 }
 
-void Ers7Body::stop() {
+hal::Result Ers7Body::stop() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kStop, health_); !refused.ok())
+    return refused;
+  halt_link();
+  health_ = hal::Health::kStopped;
+  return hal::Result::success();
+}
+
+hal::Result Ers7Body::shutdown() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kShutdown, health_); !refused.ok())
+    return refused;
+  halt_link();
+  link_.reset();
+  health_ = hal::Health::kShutDown;
+  return hal::Result::success();
+}
+
+void Ers7Body::halt_link() {
   if (!thread_.joinable()) return;
   link_->running = false;
   link_->wake();
   thread_.join();
   link_->close_socket();
-  health_ = hal::Health::kStopped;
-}
-
-void Ers7Body::shutdown() {
-  stop();
-  link_.reset();
-  health_ = hal::Health::kShutDown;
 }
 
 bool Ers7Body::read_update(hal::SensorUpdate& frame) noexcept {

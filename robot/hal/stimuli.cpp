@@ -44,27 +44,4 @@ const Stimuli& StimulusDeriver::derive(const SensorUpdate& frame) noexcept {
   return stimuli_;
 }
 
-const char* posture_name(Posture posture) {
-  switch (posture) {
-    case Posture::kStanding: return "standing";
-    case Posture::kWalking: return "walking";
-    case Posture::kSitting: return "sitting";
-    case Posture::kLying: return "lying";
-    case Posture::kMoving: return "moving";
-  }
-  return "unknown";
-}
-
-const char* health_name(Health health) {
-  switch (health) {
-    case Health::kUnconfigured: return "unconfigured";
-    case Health::kConfigured: return "configured";
-    case Health::kRunning: return "running";
-    case Health::kStopped: return "stopped";
-    case Health::kFault: return "fault";
-    case Health::kShutDown: return "shut down";
-  }
-  return "unknown";
-}
-
 }  // namespace klopfdog::hal

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "klopfdog/robot/vision.hpp"
 #include "klopfdog/sim/camera.hpp"
@@ -45,39 +46,49 @@ JointAngles first_pose(motion::Motion initial) {
 SimBody::SimBody(const SimBodyConfig& config) : config_(config) {}
 SimBody::~SimBody() = default;
 
-void SimBody::configure() {
-  if (health_ != hal::Health::kUnconfigured)
-    throw std::logic_error("the simulated body is configured already");
+hal::Result SimBody::configure() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kConfigure, health_); !refused.ok())
+    return refused;
   if (config_.camera_fps < 1 || config_.camera_fps > 240)
-    throw std::invalid_argument("camera_fps must be 1..240");
+    return hal::Result::failure("camera_fps must be 1..240, not " + std::to_string(config_.camera_fps));
   DogWorldConfig world_config = config_.world;
   world_config.initial_joints = first_pose(config_.initial_motion);
-  parts_ = std::make_unique<Parts>(config_, world_config);
-  if (config_.camera) parts_->camera = std::make_unique<CameraRenderer>();
-  parts_->scene.boxes.reserve(64);
+  try {
+    parts_ = std::make_unique<Parts>(config_, world_config);
+    if (config_.camera) parts_->camera = std::make_unique<CameraRenderer>();
+    parts_->scene.boxes.reserve(64);
+  } catch (const std::exception& e) {
+    parts_.reset();
+    return hal::Result::error(std::string("cannot build the simulated dog: ") + e.what());
+  }
   parts_->executor.set_block(actions::kNotRunning);
   next_camera_time_s_ = parts_->world.time_s();
   health_ = hal::Health::kConfigured;
+  return hal::Result::success();
 }
 
-void SimBody::start() {
-  if (health_ != hal::Health::kConfigured && health_ != hal::Health::kStopped) {
-    throw std::logic_error(std::string("cannot start a body that is ") + hal::health_name(health_));
-  }
+hal::Result SimBody::start() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kStart, health_); !refused.ok())
+    return refused;
   parts_->executor.set_block(actions::kNotBlocked);
   health_ = hal::Health::kRunning;
+  return hal::Result::success();
 }
 
-void SimBody::stop() {
-  if (health_ != hal::Health::kRunning && health_ != hal::Health::kFault) return;
+hal::Result SimBody::stop() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kStop, health_); !refused.ok())
+    return refused;
   parts_->executor.set_block(actions::kNotRunning);
   health_ = hal::Health::kStopped;
+  return hal::Result::success();
 }
 
-void SimBody::shutdown() {
-  stop();
+hal::Result SimBody::shutdown() {
+  if (hal::Result refused = hal::check_transition(hal::Transition::kShutdown, health_); !refused.ok())
+    return refused;
   parts_.reset();
   health_ = hal::Health::kShutDown;
+  return hal::Result::success();
 }
 
 Trainer& SimBody::trainer() { return world().trainer(); }

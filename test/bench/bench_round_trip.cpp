@@ -233,8 +233,9 @@ void BM_RawLinkRoundTrip(benchmark::State& state) {
     config.port = emulator.port();
     config.key = key.key;
     ers7_link::Ers7Body body(config);  // the camera at the PC's default, as the body process asks
-    body.configure();
-    body.start();
+    hal::Result result = body.configure();
+    if (result.ok()) result = body.start();
+    if (!result.ok()) return fail(state, result.reason.c_str());
     std::atomic<bool> running{true};
     std::thread pc([&] {
       hal::SensorUpdate frame;
@@ -248,7 +249,7 @@ void BM_RawLinkRoundTrip(benchmark::State& state) {
     emulator.report(state, "raw link (dog, Ers7Body)", load_before);
     running = false;
     pc.join();
-    body.shutdown();
+    if (const hal::Result result = body.shutdown(); !result.ok()) return fail(state, result.reason.c_str());
   }
 }
 BENCHMARK(BM_RawLinkRoundTrip)->Iterations(1)->Unit(benchmark::kSecond);

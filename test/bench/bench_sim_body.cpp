@@ -3,6 +3,8 @@
 // detection, the ball in view the whole time (no render skipped) or out of view.
 #include <benchmark/benchmark.h>
 
+#include <stdexcept>
+
 #include "klopfdog/sim/sim_body.hpp"
 
 using namespace klopfdog;
@@ -15,8 +17,10 @@ void walk(benchmark::State& state, Camera camera) {
   sim::SimBodyConfig config;
   config.camera = camera != Camera::kOff;
   sim::SimBody body(config);
-  body.configure();
-  body.start();
+  // A body that does not start ends the run with the reason, and its smoke test fails.
+  hal::Result result = body.configure();
+  if (result.ok()) result = body.start();
+  if (!result.ok()) throw std::runtime_error(result.reason);
   if (camera == Camera::kBallInView) body.trainer().show_ball_in_front(0.4, 0.0, 0.2);
   hal::SensorUpdate frame;
   for (int i = 0; i < 100; ++i) body.read_update(frame);  // warm-up

@@ -2,7 +2,7 @@
 # backend against the emulated dog over loopback sockets (lossy, cut, restarted, attacked),
 # the whole chain of processes, and the decoder under libFuzzer.
 klopfdog_gtest(test_ers7_protocol
-  SOURCES test_crypto.cpp test_protocol.cpp
+  SOURCES test_crypto.cpp test_protocol.cpp test_ers7_body_lifecycle.cpp
   LIBS klopfdog_ers7_link klopfdog_openr_objects
   LABELS ers7)
 
@@ -41,29 +41,19 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/study_fixture.cmake
      "foreach(t IN LISTS test_ers7_study_TESTS)\n  set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED multicast_route)\nendforeach()\n")
 
-# libFuzzer on the protocol decoder, built by clang (Debian's clang and libclang-rt-14-dev)
-# apart from the build's own compiler; ctest runs it for 5 s (docs/protocol.md has the long run).
-find_program(KLOPFDOG_CLANGXX NAMES clang++-14 clang++)
-if(KLOPFDOG_CLANGXX)
-  set(fuzz_binary ${CMAKE_BINARY_DIR}/bin/fuzz_protocol_decoder)
-  set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_protocol_decoder.cpp ${protocol_sources}
-                   ${PROJECT_SOURCE_DIR}/robot/openr/link_config.cpp)
-  add_custom_command(
-    OUTPUT ${fuzz_binary}
-    COMMAND ${KLOPFDOG_CLANGXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-            -Wall -Wextra -Werror -I${PROJECT_SOURCE_DIR}/robot/protocol -I${PROJECT_SOURCE_DIR}/robot/openr
-            -I${PROJECT_SOURCE_DIR}/robot/include ${fuzz_sources} -o ${fuzz_binary}
-    DEPENDS ${fuzz_sources}
-    COMMENT "clang++ -fsanitize=fuzzer: fuzz_protocol_decoder"
-    VERBATIM)
-  add_custom_target(fuzz_protocol_decoder ALL DEPENDS ${fuzz_binary})
-  add_test(NAME ers7.fuzz_protocol_decoder
-           COMMAND sh -c "mkdir -p \"$1\" && exec \"$0\" -max_total_time=5 -print_final_stats=1 \"$1\" \"$2\""
-                   ${fuzz_binary} ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
-  set_tests_properties(ers7.fuzz_protocol_decoder PROPERTIES LABELS "ers7;fuzz" TIMEOUT 60)
-else()
-  message(WARNING "clang++ not found: no fuzz_protocol_decoder (install clang and libclang-rt-14-dev)")
-endif()
+# libFuzzer on the protocol decoder (test/fuzz/libfuzzer.cmake: built by clang apart
+# from the build's own compiler, or a test that fails saying what to install); ctest
+# runs it for 5 s (docs/protocol.md has the long run).
+include(${PROJECT_SOURCE_DIR}/test/fuzz/libfuzzer.cmake)
+klopfdog_fuzz_test(fuzz_protocol_decoder
+  TEST ers7.fuzz_protocol_decoder
+  STD c++17
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_protocol_decoder.cpp ${protocol_sources}
+          ${PROJECT_SOURCE_DIR}/robot/openr/link_config.cpp
+  FLAGS -I${PROJECT_SOURCE_DIR}/robot/protocol -I${PROJECT_SOURCE_DIR}/robot/openr -I${PROJECT_SOURCE_DIR}/robot/include
+  SECONDS 5
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds
+  LABELS ers7 fuzz)
 
 # Allocation counting replaces malloc and operator new, so it is a binary of its own.
 klopfdog_gtest(test_ers7_link_no_allocation

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "crc32.hpp"
 #include "fault_proxy.hpp"
@@ -55,8 +57,13 @@ struct Controller {
 // `port`, and the controller that drives it.
 struct Pc {
   explicit Pc(ers7_link::Ers7BodyConfig config) : body(std::move(config)), controller(body) {
-    body.configure();
-    body.start();
+    must(body.configure());
+    must(body.start());
+  }
+  // A fixture cannot ASSERT: a transition that did not succeed fails the test by throwing.
+  static void must(const hal::Result& result) {
+    if (!result.ok())
+      throw std::runtime_error(std::string(hal::result_code_name(result.code)) + ": " + result.reason);
   }
   Pc(int port, const std::vector<std::uint8_t>& key) : Pc(pc_config(port, key)) {}
   ers7_link::Ers7Body body;

@@ -76,8 +76,8 @@ TEST(Ers7LinkNoAllocation, TheBackendsFramePathAllocatesNothingOnTheBodysThread)
   config.key = key;
   config.camera_fps = 0;
   ers7_link::Ers7Body body(config);
-  body.configure();
-  body.start();
+  ASSERT_TRUE(body.configure().ok());
+  ASSERT_TRUE(body.start().ok());
   hal::SensorUpdate frame;
   long frames = 0;
   const actions::Action plan[] = {actions::kForward, actions::kStop, actions::kBackward, actions::kStand};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 // The PC's side first, then the dog's (the SDK's headers).
@@ -85,8 +86,9 @@ Outcome on_sim_body(actions::Action action, double seconds) {
   sim::SimBodyConfig config;
   config.camera = false;
   sim::SimBody body(config);
-  body.configure();
-  body.start();
+  hal::Result result = body.configure();
+  if (result.ok()) result = body.start();
+  if (!result.ok()) throw std::runtime_error(result.reason);  // fails the test that asked
   hal::SensorUpdate frame;
   const auto run = [&](double s, actions::Action a) {
     const int cycles = static_cast<int>(s * 1000.0 / ers7::kSensorUpdateMs + 0.5);

@@ -1,6 +1,8 @@
 // A running simulated body and helpers to drive it for a while.
 #pragma once
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "klopfdog/robot/stimuli.hpp"
@@ -10,8 +12,13 @@ namespace klopfdog::test {
 
 struct RunningBody {
   explicit RunningBody(sim::SimBodyConfig config = {}) : body(config), deriver(config.calibration) {
-    body.configure();
-    body.start();
+    must(body.configure());
+    must(body.start());
+  }
+  // A fixture cannot ASSERT: a transition that did not succeed fails the test by throwing.
+  static void must(const hal::Result& result) {
+    if (!result.ok())
+      throw std::runtime_error(std::string(hal::result_code_name(result.code)) + ": " + result.reason);
   }
   // Reads frames for `seconds` of simulated time, deriving stimuli and keeping events.
   void run_s(double seconds, actions::Action command = actions::kNone) {

@@ -1,8 +1,9 @@
-// The simulated ERS-7 behind the HAL: lifecycle, frames, stimuli from the trainer's
+// The simulated ERS-7 behind the HAL: lifecycle, sensor updates, stimuli from the trainer's
 // hands, actions, on real ODE + OSMesa + OpenCV.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "sim_body_fixture.hpp"
 
@@ -10,29 +11,93 @@ using namespace klopfdog;
 using hal::Stimulus;
 using test::RunningBody;
 
-TEST(SimBody, LifecycleGatesTheFramePath) {
+TEST(SimBody, LifecycleGatesTheUpdates) {
   sim::SimBody body(sim::SimBodyConfig{});
-  hal::SensorUpdate frame;
+  hal::SensorUpdate update;
   EXPECT_EQ(body.health(), hal::Health::kUnconfigured);
-  EXPECT_FALSE(body.read_update(frame));
-  body.configure();
+  EXPECT_FALSE(body.read_update(update));
+  ASSERT_TRUE(body.configure().ok());
   EXPECT_EQ(body.health(), hal::Health::kConfigured);
-  EXPECT_FALSE(body.read_update(frame)) << "no frames before start";
+  EXPECT_FALSE(body.read_update(update)) << "no updates before start";
   body.command(actions::kForward);
   actions::ActionEvent event;
   ASSERT_TRUE(body.poll_event(event));
   EXPECT_EQ(event.kind, actions::kRefused);
   EXPECT_EQ(event.reason, actions::kNotRunning);
-  body.start();
+  ASSERT_TRUE(body.start().ok());
   EXPECT_EQ(body.health(), hal::Health::kRunning);
-  EXPECT_TRUE(body.read_update(frame));
-  body.stop();
+  EXPECT_TRUE(body.read_update(update));
+  ASSERT_TRUE(body.stop().ok());
   EXPECT_EQ(body.health(), hal::Health::kStopped);
-  EXPECT_FALSE(body.read_update(frame));
-  body.start();
-  EXPECT_TRUE(body.read_update(frame));
-  body.shutdown();
+  EXPECT_FALSE(body.read_update(update));
+  ASSERT_TRUE(body.start().ok());
+  EXPECT_TRUE(body.read_update(update));
+  ASSERT_TRUE(body.shutdown().ok());
   EXPECT_EQ(body.health(), hal::Health::kShutDown);
+  EXPECT_FALSE(body.read_update(update));
+}
+
+// Each transition asked for in a state it may not start from is refused, names the
+// state, and leaves the body as it was.
+void expect_refused(const hal::Result& result, const sim::SimBody& body, hal::Health stays,
+                    const std::string& says) {
+  EXPECT_EQ(result.code, hal::ResultCode::kFailure);
+  EXPECT_NE(result.reason.find(says), std::string::npos) << result.reason;
+  EXPECT_EQ(body.health(), stays);
+}
+
+TEST(SimBody, TransitionsInTheWrongStateAreRefused) {
+  sim::SimBody body(sim::SimBodyConfig{});
+  expect_refused(body.start(), body, hal::Health::kUnconfigured, "cannot start a body that is unconfigured");
+  expect_refused(body.stop(), body, hal::Health::kUnconfigured, "cannot stop a body that is unconfigured");
+  ASSERT_TRUE(body.configure().ok());
+  expect_refused(body.configure(), body, hal::Health::kConfigured,
+                 "cannot configure a body that is configured");
+  expect_refused(body.stop(), body, hal::Health::kConfigured, "cannot stop a body that is configured");
+  ASSERT_TRUE(body.start().ok());
+  expect_refused(body.start(), body, hal::Health::kRunning, "cannot start a body that is running");
+  expect_refused(body.configure(), body, hal::Health::kRunning, "cannot configure a body that is running");
+  ASSERT_TRUE(body.stop().ok());
+  expect_refused(body.stop(), body, hal::Health::kStopped, "cannot stop a body that is stopped");
+  ASSERT_TRUE(body.shutdown().ok());
+  expect_refused(body.shutdown(), body, hal::Health::kShutDown, "cannot shut down a body that is shut down");
+  expect_refused(body.start(), body, hal::Health::kShutDown, "cannot start a body that is shut down");
+  expect_refused(body.configure(), body, hal::Health::kShutDown, "cannot configure a body that is shut down");
+}
+
+TEST(SimBody, ShutdownStopsARunningBodyAndNeedsNoConfigure) {
+  sim::SimBody running(sim::SimBodyConfig{});
+  ASSERT_TRUE(running.configure().ok());
+  ASSERT_TRUE(running.start().ok());
+  ASSERT_TRUE(running.shutdown().ok());
+  EXPECT_EQ(running.health(), hal::Health::kShutDown);
+  sim::SimBody never_configured(sim::SimBodyConfig{});
+  ASSERT_TRUE(never_configured.shutdown().ok());
+  EXPECT_EQ(never_configured.health(), hal::Health::kShutDown);
+}
+
+TEST(SimBody, ABadConfigurationIsAFailureAndTheBodyStaysUnconfigured) {
+  sim::SimBodyConfig config;
+  config.camera_fps = 0;
+  sim::SimBody body(config);
+  expect_refused(body.configure(), body, hal::Health::kUnconfigured, "camera_fps must be 1..240, not 0");
+  hal::SensorUpdate update;
+  EXPECT_FALSE(body.read_update(update));
+  expect_refused(body.start(), body, hal::Health::kUnconfigured, "cannot start a body that is unconfigured");
+}
+
+TEST(SimBody, AFallenBodyStops) {
+  sim::SimBodyConfig config;
+  config.fall_tilt_cos = 2.0;  // upright already counts as fallen
+  sim::SimBody body(config);
+  ASSERT_TRUE(body.configure().ok());
+  ASSERT_TRUE(body.start().ok());
+  hal::SensorUpdate update;
+  ASSERT_TRUE(body.read_update(update));
+  ASSERT_EQ(body.health(), hal::Health::kFault);
+  EXPECT_EQ(body.fault(), "the dog has fallen over");
+  ASSERT_TRUE(body.stop().ok());
+  EXPECT_EQ(body.health(), hal::Health::kStopped);
 }
 
 TEST(SimBody, FramesComeEvery32msWithFourSamples) {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -95,8 +96,10 @@ Run read_run(cli::Arguments& args) {
 // Carries out the plan, printing the trajectory and saving the pictures.
 int simulate(const Run& run) {
   sim::SimBody body(run.config);
-  body.configure();
-  body.start();
+  // Whatever the job throws is a failure at run time: the reason on stderr, exit 1.
+  hal::Result result = body.configure();
+  if (result.ok()) result = body.start();
+  if (!result.ok()) throw std::runtime_error("the simulated dog did not start: " + result.reason);
   if (!run.ball.empty()) body.trainer().show_ball_in_front(run.ball[0], run.ball[1], run.ball[2]);
   std::unique_ptr<sim::CameraRenderer> outside;
   if (!run.png_dir.empty()) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "klopfdog/robot/actions.hpp"
 #include "klopfdog/robot/ers7.hpp"
@@ -47,8 +48,9 @@ enum class Posture : std::uint8_t { kStanding, kWalking, kSitting, kLying, kMovi
 
 const char* posture_name(Posture posture);
 
-// One robot sensor update, every 32 ms: the latest of its four 8 ms samples, and
-// all four where the backend has them (oldest first).
+// One sensor update, every 32 ms: the last four frames' samples (oldest first; the
+// latest alone where a backend has only that), the ball sighting, the posture and
+// the action. docs/glossary.md: frame, sensor update.
 struct SensorUpdate {
   std::int64_t utime = 0;         // microseconds on the body's clock
   std::int64_t frame_number = 0;  // the robot's own 8 ms frame counter, of the latest sample
@@ -68,23 +70,57 @@ enum class Health : std::uint8_t { kUnconfigured, kConfigured, kRunning, kStoppe
 
 const char* health_name(Health health);
 
+// What a lifecycle transition came to, after ros2_control's return types:
+//   kSuccess  the body is in the transition's new state;
+//   kFailure  the transition was refused: the body was in the wrong state for it, or
+//             its configuration is wrong; nothing changed, and asking again the same
+//             way fails again;
+//   kError    the body could not carry it out (the system or a library failed, e.g.
+//             no thread or no renderer); it let go of what it had taken and stays in
+//             the state it was in.
+// [[nodiscard]]: a caller that drops a result does not compile, so no failed start
+// goes unnoticed.
+enum class ResultCode : std::uint8_t { kSuccess, kFailure, kError };
+
+const char* result_code_name(ResultCode code);
+
+struct [[nodiscard]] Result {
+  ResultCode code = ResultCode::kSuccess;
+  std::string reason;  // empty on success
+
+  bool ok() const noexcept { return code == ResultCode::kSuccess; }
+  static Result success() { return {}; }
+  static Result failure(std::string why) { return {ResultCode::kFailure, std::move(why)}; }
+  static Result error(std::string why) { return {ResultCode::kError, std::move(why)}; }
+};
+
+enum class Transition : std::uint8_t { kConfigure, kStart, kStop, kShutdown };
+
+const char* transition_name(Transition transition);
+
+// The one table of which state each transition may start from, for every body:
+// configure from unconfigured; start from configured or stopped; stop from running
+// or fault (a fault happens while running); shutdown from anything but shut down.
+// Success when `now` may start `transition`, a kFailure naming both otherwise.
+Result check_transition(Transition transition, Health now);
+
 // The controller's view of a dog. The lifecycle follows OPEN-R's objects:
-// configure (DoInit) -> start (DoStart) -> frames -> stop (DoStop) -> shutdown (DoDestroy).
-// start() may follow stop() again.
+// configure (DoInit) -> start (DoStart) -> updates -> stop (DoStop) -> shutdown (DoDestroy).
+// start() may follow stop() again. Each transition reports its Result and throws nothing.
 class Body {
  public:
   virtual ~Body() = default;
 
-  virtual void configure() = 0;  // reserves everything; throws std::runtime_error on a problem
-  virtual void start() = 0;
-  virtual void stop() = 0;
-  virtual void shutdown() = 0;
+  virtual Result configure() = 0;  // reserves everything the body runs with
+  virtual Result start() = 0;
+  virtual Result stop() = 0;
+  virtual Result shutdown() = 0;  // stops first when running
   virtual Health health() const = 0;
   virtual std::string fault() const = 0;  // why health() is kFault; empty otherwise
 
   // The next sensor update (for the simulator: after simulating 32 ms). Returns
-  // false, leaving `frame` alone, when the body is not running.
-  virtual bool read_update(SensorUpdate& frame) noexcept = 0;
+  // false, leaving `update` alone, when the body is not running.
+  virtual bool read_update(SensorUpdate& update) noexcept = 0;
   // Carried out from the next 8 ms frame on; see klopfdog/robot/actions.hpp.
   virtual void command(actions::Action action) noexcept = 0;
   // Action progress (started, finished, preempted, refused), oldest first.

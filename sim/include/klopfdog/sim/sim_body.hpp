@@ -43,10 +43,10 @@ class SimBody final : public hal::Body {
   explicit SimBody(const SimBodyConfig& config);
   ~SimBody() override;
 
-  void configure() override;
-  void start() override;
-  void stop() override;
-  void shutdown() override;
+  hal::Result configure() override;
+  hal::Result start() override;
+  hal::Result stop() override;
+  hal::Result shutdown() override;
   hal::Health health() const override { return health_; }
   std::string fault() const override { return fault_; }
 

@@ -75,10 +75,10 @@ class Ers7Body final : public hal::Body {
   explicit Ers7Body(Ers7BodyConfig config);
   ~Ers7Body() override;
 
-  void configure() override;
-  void start() override;
-  void stop() override;
-  void shutdown() override;
+  hal::Result configure() override;
+  hal::Result start() override;
+  hal::Result stop() override;
+  hal::Result shutdown() override;
   hal::Health health() const override { return health_; }
   std::string fault() const override { return fault_; }
 
@@ -98,6 +98,8 @@ class Ers7Body final : public hal::Body {
 
  private:
   struct Link;
+  void halt_link();  // joins the network thread and closes the socket, if it runs
+
   Ers7BodyConfig config_;
   std::unique_ptr<Link> link_;
   std::thread thread_;

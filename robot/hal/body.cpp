@@ -1,0 +1,71 @@
+// What hal.hpp declares beside the Body interface: the names of its states and the
+// lifecycle's one transition table.
+#include <string>
+
+#include "klopfdog/robot/hal.hpp"
+
+namespace klopfdog::hal {
+
+const char* posture_name(Posture posture) {
+  switch (posture) {
+    case Posture::kStanding: return "standing";
+    case Posture::kWalking: return "walking";
+    case Posture::kSitting: return "sitting";
+    case Posture::kLying: return "lying";
+    case Posture::kMoving: return "moving";
+  }
+  return "unknown";
+}
+
+const char* health_name(Health health) {
+  switch (health) {
+    case Health::kUnconfigured: return "unconfigured";
+    case Health::kConfigured: return "configured";
+    case Health::kRunning: return "running";
+    case Health::kStopped: return "stopped";
+    case Health::kFault: return "fault";
+    case Health::kShutDown: return "shut down";
+  }
+  return "unknown";
+}
+
+const char* result_code_name(ResultCode code) {
+  switch (code) {
+    case ResultCode::kSuccess: return "success";
+    case ResultCode::kFailure: return "failure";
+    case ResultCode::kError: return "error";
+  }
+  return "unknown";
+}
+
+const char* transition_name(Transition transition) {
+  switch (transition) {
+    case Transition::kConfigure: return "configure";
+    case Transition::kStart: return "start";
+    case Transition::kStop: return "stop";
+    case Transition::kShutdown: return "shut down";
+  }
+  return "unknown";
+}
+
+namespace {
+
+bool may_start_from(Transition transition, Health now) {
+  switch (transition) {
+    case Transition::kConfigure: return now == Health::kUnconfigured;
+    case Transition::kStart: return now == Health::kConfigured || now == Health::kStopped;
+    case Transition::kStop: return now == Health::kRunning || now == Health::kFault;
+    case Transition::kShutdown: return now != Health::kShutDown;
+  }
+  return false;
+}
+
+}  // namespace
+
+Result check_transition(Transition transition, Health now) {
+  if (may_start_from(transition, now)) return Result::success();
+  return Result::failure(std::string("cannot ") + transition_name(transition) + " a body that is " +
+                         health_name(now));
+}
+
+}  // namespace klopfdog::hal

@@ -1,0 +1,62 @@
+// The lifecycle's one transition table (hal::check_transition), which every body
+// uses: each transition from each state, allowed or refused with its reason.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "klopfdog/robot/hal.hpp"
+
+using namespace klopfdog;
+using hal::Health;
+using hal::Transition;
+
+namespace {
+
+constexpr Health kStates[] = {Health::kUnconfigured, Health::kConfigured, Health::kRunning,
+                              Health::kStopped,      Health::kFault,      Health::kShutDown};
+
+bool allowed(Transition transition, Health now) {
+  switch (transition) {
+    case Transition::kConfigure: return now == Health::kUnconfigured;
+    case Transition::kStart: return now == Health::kConfigured || now == Health::kStopped;
+    case Transition::kStop: return now == Health::kRunning || now == Health::kFault;
+    case Transition::kShutdown: return now != Health::kShutDown;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(Lifecycle, EachTransitionStartsOnlyFromItsStates) {
+  for (const Transition transition :
+       {Transition::kConfigure, Transition::kStart, Transition::kStop, Transition::kShutdown}) {
+    for (const Health now : kStates) {
+      const hal::Result result = hal::check_transition(transition, now);
+      SCOPED_TRACE(std::string(hal::transition_name(transition)) + " from " + hal::health_name(now));
+      if (allowed(transition, now)) {
+        EXPECT_TRUE(result.ok());
+        EXPECT_EQ(result.code, hal::ResultCode::kSuccess);
+        EXPECT_EQ(result.reason, "");
+      } else {
+        EXPECT_FALSE(result.ok());
+        EXPECT_EQ(result.code, hal::ResultCode::kFailure);
+        EXPECT_EQ(result.reason, std::string("cannot ") + hal::transition_name(transition) +
+                                     " a body that is " + hal::health_name(now));
+      }
+    }
+  }
+}
+
+TEST(Lifecycle, ResultsSayWhatTheyAre) {
+  EXPECT_TRUE(hal::Result::success().ok());
+  const hal::Result failure = hal::Result::failure("camera fps 0..30");
+  EXPECT_EQ(failure.code, hal::ResultCode::kFailure);
+  EXPECT_EQ(failure.reason, "camera fps 0..30");
+  EXPECT_FALSE(failure.ok());
+  const hal::Result error = hal::Result::error("eventfd failed");
+  EXPECT_EQ(error.code, hal::ResultCode::kError);
+  EXPECT_FALSE(error.ok());
+  EXPECT_STREQ(hal::result_code_name(hal::ResultCode::kSuccess), "success");
+  EXPECT_STREQ(hal::result_code_name(hal::ResultCode::kFailure), "failure");
+  EXPECT_STREQ(hal::result_code_name(hal::ResultCode::kError), "error");
+}
