@@ -28,22 +28,24 @@ Impl* impl_or_null() {
   return runtime != nullptr ? &runtime->impl() : nullptr;
 }
 
-template <typename Fn>
-void for_subject(const OSubject* subject, Fn fn) {
+// Runs fn on every connection whose end `end` (subject_at or observer_at) is `at`.
+template <typename End, typename Fn>
+void for_end(End* Connection::*end, const End* at, Fn fn) {
   Impl* impl = impl_or_null();
   if (impl == nullptr) return;
   for (auto& c : impl->connections) {
-    if (c->subject_at == subject) fn(*c);
+    if ((*c).*end == at) fn(*c);
   }
 }
 
 template <typename Fn>
+void for_subject(const OSubject* subject, Fn fn) {
+  for_end(&Connection::subject_at, subject, fn);
+}
+
+template <typename Fn>
 void for_observer(const OObserver* observer, Fn fn) {
-  Impl* impl = impl_or_null();
-  if (impl == nullptr) return;
-  for (auto& c : impl->connections) {
-    if (c->observer_at == observer) fn(*c);
-  }
+  for_end(&Connection::observer_at, observer, fn);
 }
 
 void clear(Connection& c) {
