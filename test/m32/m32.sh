@@ -74,13 +74,28 @@ case $mode in
     lib=$scratch/gtest32
     mkdir -p "$lib"
     if [ ! -f "$lib/libgtest32.a" ] || [ "$gtest/src/gtest-all.cc" -nt "$lib/libgtest32.a" ]; then
+      # -O0: the framework is not what is tested, and it is the one large source here.
       echo "building a 32-bit GoogleTest from $gtest"
       for f in gtest-all gtest_main; do
-        "$cxx" -m32 -std=c++17 -O1 -pthread -I"$gtest" -I"$gtest/include" -c "$gtest/src/$f.cc" -o "$lib/$f.o" ||
+        "$cxx" -m32 -std=c++17 -O0 -pthread -I"$gtest" -I"$gtest/include" -c "$gtest/src/$f.cc" -o "$lib/$f.o" ||
           fail "compiling $gtest/src/$f.cc for -m32"
       done
       rm -f "$lib/libgtest32.a"
       ar rcs "$lib/libgtest32.a" "$lib/gtest-all.o" "$lib/gtest_main.o" || fail "ar"
+    fi
+    # Each test begins with gtest.h, and parsing it is most of the test's compile: it is
+    # precompiled once beside the library, with the tests' own flags (a stamp holds them; GCC
+    # takes a .gch only when they match and otherwise reads the header itself).
+    test_flags="-m32 -std=c++20 -O1 -Wall -Wextra -Wpedantic -Werror -pthread -DKLOPFDOG_ROBOT_SIDE_ONLY"
+    pch=$lib/pch/gtest
+    if [ ! -f "$pch/gtest.h.gch" ] || [ "$gtest/include/gtest/gtest.h" -nt "$pch/gtest.h.gch" ] ||
+       [ "$(cat "$pch/flags" 2>/dev/null)" != "$test_flags" ]; then
+      echo "precompiling gtest.h for the 32-bit tests"
+      mkdir -p "$pch" && rm -f "$pch/gtest.h.gch" "$pch/flags"
+      printf '#include "%s"\n' "$gtest/include/gtest/gtest.h" >"$pch/gtest.h"
+      "$cxx" $test_flags -I"$gtest/include" -x c++-header "$pch/gtest.h" -o "$pch/gtest.h.gch" ||
+        fail "precompiling gtest.h for -m32"
+      echo "$test_flags" >"$pch/flags"
     fi
     objects=$scratch/unit
     rm -rf "$objects" && mkdir -p "$objects"
@@ -98,8 +113,7 @@ case $mode in
     for f in $tests; do
       n=$((n + 1))
       # KLOPFDOG_ROBOT_SIDE_ONLY leaves out what needs the PC's side (OpenSSL, the PC session).
-      "$cxx" -m32 -std=c++20 -O1 -Wall -Wextra -Wpedantic -Werror -pthread -DKLOPFDOG_ROBOT_SIDE_ONLY \
-        -I"$gtest/include" $includes -c "$f" -o "$objects/test$n.o" || fail "$f (-m32)"
+      "$cxx" $test_flags -I"$lib/pch" -I"$gtest/include" $includes -c "$f" -o "$objects/test$n.o" || fail "$f (-m32)"
     done
     "$cxx" -m32 -pthread "$objects"/*.o "$lib/libgtest32.a" -o "$objects/robot_unit_tests_m32" || fail "linking -m32"
     class=$(od -An -tx1 -j4 -N1 "$objects/robot_unit_tests_m32" | tr -d ' ')

@@ -11,6 +11,14 @@ set(openr_programs_run ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pro
                        ${CMAKE_CURRENT_SOURCE_DIR} --sdk ${CMAKE_BINARY_DIR}/openr-host-sdk --klopfdog
                        $<TARGET_FILE:klopfdog> --work ${openr_programs_work})
 
+# The sticks more than one test runs (objcomm's: its program and the bad sticks; power_button's:
+# it and power_battery), each built and checked once by a test the others require.
+foreach(stick objcomm power_button)
+  add_test(NAME openr_programs.build_${stick} COMMAND ${openr_programs_run} --build ${stick})
+  set_tests_properties(openr_programs.build_${stick} PROPERTIES LABELS "openr;openr_programs" TIMEOUT 180
+                                                                FIXTURES_SETUP openr_stick_${stick})
+endforeach()
+
 # Each runs the emulated dog in real time: one at a time, so that timing is the program's.
 foreach(program frames16 objcomm multi_effector led_ear joint_value limp camera_bands power_button
                 power_battery)
@@ -18,15 +26,15 @@ foreach(program frames16 objcomm multi_effector led_ear joint_value limp camera_
   set_tests_properties(openr_programs.${program} PROPERTIES LABELS "openr;openr_programs" TIMEOUT 180
                                                             RESOURCE_LOCK ers7_emulator_realtime)
 endforeach()
+set_tests_properties(openr_programs.objcomm PROPERTIES FIXTURES_REQUIRED openr_stick_objcomm)
+set_tests_properties(openr_programs.power_button openr_programs.power_battery PROPERTIES
+                     FIXTURES_REQUIRED openr_stick_power_button)
 
-add_test(NAME openr_programs.build_objcomm COMMAND ${openr_programs_run} --program build_objcomm)
-set_tests_properties(openr_programs.build_objcomm PROPERTIES LABELS "openr;openr_programs" TIMEOUT 180
-                                                             FIXTURES_SETUP openr_bad_sticks)
 foreach(case missing_object corrupt_object truncated_gzip other_abi unknown_service unknown_system_service
              malformed_connect malformed_object_cfg)
   add_test(NAME openr_programs.bad_stick.${case} COMMAND ${openr_programs_run} --bad-stick ${case})
   set_tests_properties(openr_programs.bad_stick.${case} PROPERTIES LABELS "openr;openr_programs" TIMEOUT 60
-                                                                   FIXTURES_REQUIRED openr_bad_sticks)
+                                                                   FIXTURES_REQUIRED openr_stick_objcomm)
 endforeach()
 
 # The programs are C++98 for the robot: each compiles alone with -m32 -std=c++98 -pedantic

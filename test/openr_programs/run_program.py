@@ -6,6 +6,7 @@ emulator refuses it before anything runs, with exit 2 and the file:line.
 
   run_program.py --program NAME --source DIR --sdk SDK --klopfdog BIN --work DIR
   run_program.py --bad-stick CASE --source DIR --sdk SDK --klopfdog BIN --work DIR
+  run_program.py --build STICK --source DIR --sdk SDK --klopfdog BIN --work DIR
 
 Every check that fails is printed; the exit status is 1 when any failed."""
 
@@ -501,7 +502,6 @@ def check_power_button(checks, emu, log):
     checks.check(away >= 5, "without motor power the head sinks (%.1f degrees from -10)" % away)
 
 
-# Seconds to run, the checks, whether they read the joint log.
 def run_power_battery(args, stick, joint_log, checks):
     seconds = PROGRAMS["power_battery"][0]
     emu = Emulator(args, stick, seconds, joint_log, ["--trainer-stdin"])
@@ -531,25 +531,48 @@ def check_power_battery(checks, emu, log):
                  "a low battery shuts the dog down to boot on the pause button or the station (%s)" % shutdowns)
 
 
+# Seconds of the dog's time to run, the checks, whether they read the joint log. --seconds
+# counts 32 ms cycles, and the programs act on the cycle's events, so what a check reads
+# happens at the same dog time on a loaded machine too: each run lasts until the last of it
+# (measured, in brackets) and about a second more.
 PROGRAMS = {
-    "frames16": (5, check_frames16, True),
-    "objcomm": (4, check_objcomm, False),
-    "multi_effector": (5, check_multi_effector, True),
-    "led_ear": (5, check_led_ear, True),
-    "joint_value": (5, check_joint_value, True),
-    "limp": (8, check_limp, True),
-    "camera_bands": (4, check_camera_bands, False),
-    "power_button": (12, check_power_button, True),
-    "power_battery": (12, check_power_battery, False),
+    "frames16": (3.5, check_frames16, True),  # [2.6 s: the sweep's last buffer and "done"]
+    "objcomm": (2.5, check_objcomm, False),  # [1.3 s: the tenth note and "done"]
+    "multi_effector": (5, check_multi_effector, True),  # three periods of 1.024 s after 1.5 s
+    "led_ear": (4, check_led_ear, True),  # 200 joint-log rows after 1.5 s, and a view a second
+    "joint_value": (5, check_joint_value, True),  # the joint log's last rows against the "again" readings
+    "limp": (6.5, check_limp, True),  # [5.3 s: "done"]
+    "camera_bands": (2.5, check_camera_bands, False),  # [0.1 s: three frames' bands; the rate over 2 s]
+    "power_button": (12, check_power_button, True),  # an upper bound: the long press shuts the dog down
+    "power_battery": (12, check_power_battery, False),  # likewise the low battery
 }
 
-# Programs that run another one's stick.
-STICK_OF = {"power_battery": "power_button"}
+# The sticks built once, by a test of their own (openr_programs.build_STICK, a fixture of the
+# tests that run them): the programs that run them, and the bad-stick tests (objcomm's).
+SHARED_STICKS = {"objcomm": "objcomm", "power_button": "power_button", "power_battery": "power_button"}
+
+
+def shared_stick(args, name):
+    return os.path.join(args.work, "stick_" + name)
+
+
+def built_stick(args, name):
+    """A shared stick's tree as its build test left it."""
+    stick = os.path.join(shared_stick(args, name), "MS")
+    if not os.path.isdir(stick):
+        sys.exit("FAIL %s's stick %s is not built (test openr_programs.build_%s)" % (name, stick, name))
+    return stick
 
 
 def run_program(args):
     checks = Checks()
-    scratch, stick = build(args, STICK_OF.get(args.program, args.program), args.program)
+    if args.program in SHARED_STICKS:
+        stick = built_stick(args, SHARED_STICKS[args.program])
+        scratch = os.path.join(args.work, args.program)
+        shutil.rmtree(scratch, ignore_errors=True)
+        os.makedirs(scratch)
+    else:
+        scratch, stick = build(args, args.program)
     seconds, checker, logged = PROGRAMS[args.program]
     joint_log = os.path.join(scratch, "joints.csv") if logged else None
     if args.program == "power_button":
@@ -562,7 +585,7 @@ def run_program(args):
         extra = ["--png-dir", views, "--png-every", "1"] if views else []
         emu = Emulator(args, stick, seconds, joint_log, extra)
         code = emu.finish(seconds + 30)
-        checks.check(code == 0, "the emulator ran the stick for %d s and exited 0 (exit %s)" % (seconds, code))
+        checks.check(code == 0, "the emulator ran the stick for %g s and exited 0 (exit %s)" % (seconds, code))
         if views:
             check_views(checks, views, seconds)
     log = read_joint_log(checks, joint_log) if logged else None
@@ -572,7 +595,7 @@ def run_program(args):
 
 def check_views(checks, views, seconds):
     pictures = sorted(os.listdir(views)) if os.path.isdir(views) else []
-    checks.check(len(pictures) >= seconds, "--png-dir saved a view a second (%d in %d s)" % (len(pictures), seconds))
+    checks.check(len(pictures) >= seconds, "--png-dir saved a view a second (%d in %g s)" % (len(pictures), seconds))
     for name in pictures:
         with open(os.path.join(views, name), "rb") as f:
             data = f.read()
@@ -647,9 +670,7 @@ BAD_STICKS = ("missing_object", "corrupt_object", "truncated_gzip", "other_abi",
 
 def run_bad_stick(args):
     checks = Checks()
-    base = os.path.join(args.work, "objcomm_for_bad_sticks", "MS")
-    if not os.path.isdir(base):
-        sys.exit("FAIL objcomm's stick %s is not built (test openr_programs.build_objcomm)" % base)
+    base = built_stick(args, "objcomm")
     work = os.path.join(args.work, "bad_" + args.bad_stick)
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
@@ -671,7 +692,9 @@ def run_bad_stick(args):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     which = parser.add_mutually_exclusive_group(required=True)
-    which.add_argument("--program", choices=sorted(PROGRAMS) + ["build_objcomm"])
+    which.add_argument("--program", choices=sorted(PROGRAMS))
+    which.add_argument("--build", choices=sorted(set(SHARED_STICKS.values())),
+                       help="build a stick that several tests run")
     which.add_argument("--bad-stick", choices=BAD_STICKS)
     parser.add_argument("--source", required=True, help="test/openr_programs")
     parser.add_argument("--sdk", required=True, help="the host SDK tree (build/<preset>/openr-host-sdk)")
@@ -679,9 +702,9 @@ def main():
     parser.add_argument("--work", required=True, help="scratch directory under the build tree")
     args = parser.parse_args()
     os.makedirs(args.work, exist_ok=True)
-    if args.program == "build_objcomm":
-        build(args, "objcomm", "objcomm_for_bad_sticks")
-        print("ok   objcomm built and installed for the bad-stick tests")
+    if args.build:
+        build(args, args.build, os.path.basename(shared_stick(args, args.build)))
+        print("ok   %s built and installed for the tests that run its stick" % args.build)
         return 0
     checks = run_program(args) if args.program else run_bad_stick(args)
     if checks.failed:
