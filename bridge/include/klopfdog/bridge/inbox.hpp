@@ -61,12 +61,8 @@ Verdict decode_checked(const void* data, std::size_t size, Message& message, con
   }
   switch (wire_shape<Message>(data, size)) {
     case WireShape::kFits: break;
-    case WireShape::kCorrupt:
-      problem = "truncated or corrupt";
-      return Verdict::kTruncated;
-    case WireShape::kOverCapacity:
-      problem = "array longer than any brain has";
-      return Verdict::kInvalid;
+    case WireShape::kCorrupt: problem = "truncated or corrupt"; return Verdict::kTruncated;
+    case WireShape::kOverCapacity: problem = "array longer than any brain has"; return Verdict::kInvalid;
   }
   int used = -1;
   try {
