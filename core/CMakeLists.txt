@@ -2,6 +2,7 @@
 # weights on disk and conditioning protocols. Depends on Eigen only.
 add_library(klopfdog_core
   src/brain_config.cpp
+  src/csv.cpp
   src/network.cpp
   src/period_sampler.cpp
   src/protocol.cpp

@@ -43,8 +43,9 @@ std::vector<NeuronSpec> parse_neurons(const Reader& reader, const YAML::Node& li
   for (const auto& item : list) {
     if (!item.IsMap()) reader.fail(item, "neurons", "each entry must be a map {action, us, us_weight}");
     NeuronSpec spec;
+    std::set<std::string> keys;
     for (const auto& field : item) {
-      const auto key = field.first.as<std::string>();
+      const auto key = reader.key(field.first, "neurons", keys);
       if (key == "action")
         spec.action = reader.name(field.second, "neurons.action");
       else if (key == "us")
@@ -104,8 +105,9 @@ BrainConfig parse_brain_config(const std::string& yaml_text, const std::string& 
   BrainConfig config;
   config.c.clear();
   bool has_c = false;
+  std::set<std::string> keys;
   for (const auto& entry : root) {
-    const auto key = entry.first.as<std::string>();
+    const auto key = reader.key(entry.first, "", keys);
     const auto& value = entry.second;
     if (key == "model")
       config.model = parse_model(reader, value);

@@ -22,6 +22,14 @@ void YamlReader::require_map(const YAML::Node& node, const std::string& key) con
   if (!node.IsMap()) fail(node, key, "must be a map");
 }
 
+std::string YamlReader::key(const YAML::Node& key_node, const std::string& where,
+                            std::set<std::string>& seen) const {
+  if (!key_node.IsScalar()) fail(key_node, where, "a key must be a word, not a list, a map or empty");
+  const std::string& text = key_node.Scalar();
+  if (!seen.insert(text).second) fail(key_node, where.empty() ? text : where + "." + text, "given twice");
+  return text;
+}
+
 std::string read_config_text(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path, 0, "", "cannot open the file");

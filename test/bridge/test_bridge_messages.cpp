@@ -336,6 +336,25 @@ TEST(BridgeMessages, ImpossibleStringLengthsAreCorruptBeforeDecoding) {
   }
 }
 
+// LCM's decode neither checks a string's NUL nor looks for one inside; such a
+// string was accepted, and encoded back shorter or different (a C reader of the
+// log cuts it at the first NUL).
+TEST(BridgeMessages, AStringEndsInItsOnlyNul) {
+  lcmt_heartbeat heartbeat;
+  bridge::prepare(heartbeat);
+  heartbeat.process = "body";
+  heartbeat.text = "brain silent";
+  const auto good = encoded(heartbeat);
+  const std::size_t text_at = good.size() - (std::string("brain silent").size() + 1);
+  auto unterminated = good;
+  unterminated.back() = 'x';
+  EXPECT_EQ(verdict<lcmt_heartbeat>(unterminated), bridge::Verdict::kTruncated);
+  auto inner_nul = good;
+  inner_nul[text_at + 5] = 0;
+  EXPECT_EQ(verdict<lcmt_heartbeat>(inner_nul), bridge::Verdict::kTruncated);
+  EXPECT_EQ(verdict<lcmt_heartbeat>(good), bridge::Verdict::kAccepted);
+}
+
 // A brain state's array counts: negative ones made std::vector throw, large ones
 // allocated up to 32767 strings before the bytes behind them were counted.
 TEST(BridgeMessages, BrainStateArrayCountsAreBoundedBeforeDecoding) {

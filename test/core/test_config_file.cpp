@@ -68,6 +68,24 @@ TEST(ConfigFile, RefusesBadFilesWithLineAndKey) {
   expect_error(with("us_weight: 1.0}", "colour: red}"), 8, "neurons.colour", "unknown key");
 }
 
+// Keys that are lists, maps or empty made yaml-cpp's conversion throw its own
+// exception out of the reader.
+TEST(ConfigFile, KeysMustBeWords) {
+  expect_error(with("tau: 5", "[tau]: 5"), 2, "", "a key must be a word");
+  expect_error(with("tau: 5", "~: 5"), 2, "", "a key must be a word");
+  expect_error(with("us: chin,", "{us: chin}: 1,"), 9, "neurons", "a key must be a word");
+}
+
+// yaml-cpp keeps both entries of a key given twice and looks up the first: a second
+// `neurons` list longer than the first made the reader index past it (yaml-cpp's
+// InvalidNode), a second `inputs` list was silently appended.
+TEST(ConfigFile, KeysGivenTwiceAreRefused) {
+  const std::string twice = std::string(kGood) + "neurons:\n  - {action: forward, us: ball}\n";
+  expect_error(twice, 11, "neurons", "given twice");
+  expect_error(std::string(kGood) + "inputs: [head]\n", 11, "inputs", "given twice");
+  expect_error(with("us: chin,", "us: chin, us: ball,"), 9, "neurons.us", "given twice");
+}
+
 TEST(ConfigFile, RefusesInvalidYaml) {
   try {
     parse_brain_config("model: [paper\n", "x.yaml");

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "brain_fixtures.hpp"
+#include "klopfdog/core/csv.hpp"
 #include "klopfdog/core/protocol.hpp"
 
 using klopfdog::core::Model;
@@ -39,6 +40,25 @@ TEST(Protocol, ErrorsNameTheLine) {
   expect_error("step,cs\nfirst,0\n", "p.csv:2: step 'first'");
   expect_error("step,cs,cs\n", "appears twice");
   expect_error("", "empty file");
+}
+
+TEST(Csv, SplitsPlainCells) {
+  using klopfdog::core::split_csv_line;
+  using Cells = std::vector<std::string>;
+  EXPECT_EQ(split_csv_line("step,cs,us"), (Cells{"step", "cs", "us"}));
+  EXPECT_EQ(split_csv_line("0,1,\r"), (Cells{"0", "1", ""}));  // a file saved on Windows
+  EXPECT_EQ(split_csv_line(",,"), (Cells{"", "", ""}));
+  EXPECT_EQ(split_csv_line(" a , b"), (Cells{" a ", " b"}));  // spaces are the reader's to trim
+  EXPECT_EQ(split_csv_line(""), Cells{});
+  EXPECT_EQ(split_csv_line("\r"), Cells{});
+  EXPECT_EQ(split_csv_line("one"), (Cells{"one"}));
+}
+
+TEST(Protocol, ReadsAFileSavedOnWindows) {
+  const auto protocol = read("step,cs,us\r\n0,1,0\r\n\r\n1,0,1\r\n");
+  ASSERT_EQ(protocol.rows(), 2u);
+  EXPECT_EQ(protocol.row(0)[0], 1.0);
+  EXPECT_EQ(protocol.row(1)[1], 1.0);
 }
 
 TEST(Protocol, TraceHasOneColumnPerActivityAndLearnedWeight) {

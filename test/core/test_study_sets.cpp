@@ -87,6 +87,46 @@ TEST(StudySets, MistakesAreRefusedWithLineAndKey) {
                  "unknown key");
 }
 
+// A key that is no word threw yaml-cpp's own exception; a set or key given twice
+// kept both (the second set was never found by name).
+TEST(StudySets, KeysAreWordsAndGivenOnce) {
+  expect_refused("sets:\n  [natural]: {training: natural.yaml, finding_us: natural.yaml}\n", 2, "sets",
+                 "a key must be a word");
+  expect_refused(
+      "sets:\n  natural: {training: natural.yaml, finding_us: natural.yaml}\n"
+      "  natural: {training: unnatural.yaml, finding_us: unnatural.yaml}\n",
+      3, "sets.natural", "given twice");
+  expect_refused(
+      "sets:\n  natural: {training: natural.yaml, training: unnatural.yaml, finding_us: natural.yaml}\n", 2,
+      "sets.natural.training", "given twice");
+  expect_refused(
+      "sets:\n  natural: {training: natural.yaml, finding_us: natural.yaml}\nstart: natural\nstart: x\n", 4,
+      "start", "given twice");
+}
+
+// The text entry point reads what a finder supplies, and names what it does not find.
+TEST(StudySets, ReadFromTextWithTheConfigurationsSupplied) {
+  const auto good = "model: klopf1988\ninputs: [ball, chin]\nneurons:\n  - {action: sit, us: chin}\n";
+  const auto find = [&](const std::string& name) {
+    return klopfdog::core::NamedConfig{"mem/" + name,
+                                       name == "a.yaml" ? std::optional<std::string>(good) : std::nullopt};
+  };
+  const auto study = klopfdog::core::parse_study_sets("sets:\n  s: {training: a.yaml, finding_us: a.yaml}\n",
+                                                      "mem/sets.yaml", find);
+  ASSERT_EQ(study.sets.size(), 1u);
+  EXPECT_EQ(study.sets[0].training.inputs.size(), 2u);
+  try {
+    klopfdog::core::parse_study_sets("sets:\n  s: {training: a.yaml, finding_us: b.yaml}\n", "mem/sets.yaml",
+                                     find);
+    FAIL() << "accepted a configuration that is not there";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.file(), "mem/sets.yaml");
+    EXPECT_EQ(error.line(), 2);
+    EXPECT_EQ(error.key(), "sets.s.finding_us");
+    EXPECT_NE(std::string(error.what()).find("names 'mem/b.yaml'"), std::string::npos) << error.what();
+  }
+}
+
 TEST(StudySets, AMistakeInANamedConfigurationIsReportedInThatFile) {
   const auto path = sets_file("sets:\n  natural: {training: broken.yaml, finding_us: natural.yaml}\n");
   const auto broken = fs::path(path).parent_path() / "broken.yaml";

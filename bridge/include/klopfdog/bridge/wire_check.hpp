@@ -5,7 +5,8 @@
 // before the bytes behind it are counted). The walk reads each type's lengths in
 // the order its decode does and refuses a string that does not fit the bytes left
 // and an array beyond the capacity prepare() reserved, so the decode that follows
-// neither throws nor grows a message beyond a bounded size.
+// neither throws nor grows a message beyond a bounded size, and an accepted message
+// encodes back to the very bytes it came in.
 //
 // The walks mirror the field order of bridge/lcmtypes/*.lcm: a field added there
 // needs its line here (the round trips in test_bridge_messages fail otherwise).
@@ -13,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "klopfdog/bridge/validate.hpp"
 #include "klopfdog/core/brain_config.hpp"
@@ -40,12 +42,19 @@ class WireWalk {
     at_ += count;
   }
 
-  // An int32 length that counts the terminating NUL, then that many bytes.
+  // An int32 length that counts the terminating NUL, then that many bytes: the
+  // text, which holds no NUL (a C reader of the log would cut it there, and the
+  // decoded string would encode shorter), and the NUL.
   void string() noexcept {
     const std::int64_t length = big_endian(4, true);
     if (shape_ != WireShape::kFits) return;
     if (length < 1) shape_ = WireShape::kCorrupt;
+    const std::size_t start = at_;
     skip(static_cast<std::size_t>(length));
+    if (shape_ != WireShape::kFits) return;
+    const auto text = static_cast<std::size_t>(length) - 1;
+    if (bytes_[start + text] != 0 || std::memchr(bytes_ + start, 0, text) != nullptr)
+      shape_ = WireShape::kCorrupt;
   }
   void strings(int count) noexcept {
     for (int i = 0; i < count && shape_ == WireShape::kFits; ++i) string();

@@ -2,6 +2,8 @@
 // line and the key, before anything runs.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +32,18 @@ BrainConfig parse_brain_config(const std::string& yaml_text, const std::string& 
 // Reads a study-sets file and every configuration it names (paths relative to the
 // file), with the file, line and key of the first problem.
 StudySets load_study_sets(const std::string& path);
+
+// A configuration a study-sets file names: the name errors give it (for files, the
+// path) and its text, absent when there is no such configuration.
+struct NamedConfig {
+  std::string file;
+  std::optional<std::string> text;
+};
+using FindConfig = std::function<NamedConfig(const std::string& name_as_written)>;
+
+// The same from text: `file` names the sets file in errors, `find` supplies each
+// configuration it names. Throws ConfigError only.
+StudySets parse_study_sets(const std::string& yaml_text, const std::string& file, const FindConfig& find);
 
 // A brain that drives a body may only name what that body has. Throws ConfigError.
 void check_names_for_body(const BrainConfig& config, const std::string& file,

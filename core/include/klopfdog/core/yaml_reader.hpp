@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <set>
 #include <string>
 
 #include "klopfdog/core/config_file.hpp"
@@ -31,6 +32,11 @@ class YamlReader {
   }
 
   void require_map(const YAML::Node& node, const std::string& key) const;
+  // A map entry's key as text, or a ConfigError at it: a key is a word, not a list, a
+  // map or nothing (`? [a]: 1`, `~: 1`), and once in its map (yaml-cpp keeps both of
+  // a key given twice, and looks up the first). `where` is the map's own key ("" at
+  // the top); `seen` collects the map's keys so far.
+  std::string key(const YAML::Node& key_node, const std::string& where, std::set<std::string>& seen) const;
   const std::string& file() const { return file_; }
 
  private:
