@@ -43,6 +43,7 @@ TEST(Ers7LinkNoAllocation, ALiveSessionWithTheCameraAllocatesNothingOnTheRobot) 
 
   long received = 0;
   const long images_before = dog.body->transport().camera_images_sent();
+  const long frames_before = dog.body->link().sensor_frames();
   const actions::Action plan[] = {actions::kForward, actions::kStop, actions::kBackward, actions::kStand};
   test::AllocationScope scope;
   for (int i = 0; i < 20 * 31; ++i) {
@@ -57,6 +58,9 @@ TEST(Ers7LinkNoAllocation, ALiveSessionWithTheCameraAllocatesNothingOnTheRobot) 
   EXPECT_GE(dog.body->transport().camera_images_sent() - images_before, 100)
       << "the camera streamed all along";
   EXPECT_EQ(dog.body->transport().rejected_total(), 0);
+  // The work counted: a sensor frame a cycle posted to the link, and bytes to the PC.
+  EXPECT_GE(dog.body->link().sensor_frames() - frames_before, 20 * 31);
+  EXPECT_GT(received, 20 * 31 * 100) << "sensor frames, health and the camera stream reached the PC";
   std::printf("20 s of a live session: %ld bytes to the PC, %ld allocations on the robot\n", received,
               allocations);
 }

@@ -35,22 +35,23 @@ TEST(OpenrNoAllocation, SixtySecondsAfterDoStartAllocateNothing) {
   test::AllocationScope scope;
   const actions::Action plan[] = {actions::kForward, actions::kSit, actions::kStand, actions::kBackward,
                                   actions::kStop};
-  openr::LinkSensorFrame frame;
+  long events_taken = 0;
+  const long frames_before = dog.body->sensor_frames();
   for (int second = 0; second < 60; ++second) {
     const actions::Action action = plan[second / 4 % 5];
     for (int cycle = 0; cycle < 31; ++cycle) {
       if (cycle % 3 == 0) dog.command(action);
       if (cycle % 10 == 0) dog.post(openr::kCommandHeartbeat);
       dog.runtime.cycle();
-      while (dog.body->link().take_sensor_frame(&frame)) {
-      }
       actions::ActionEvent event;
-      while (dog.body->link().take_action_event(&event)) {
-      }
+      while (dog.body->link().take_action_event(&event)) ++events_taken;
     }
   }
   EXPECT_EQ(scope.count(), 0) << (test::counts_malloc() ? "malloc and new" : "operator new") << " counted";
   dog.runtime.set_joint_log(nullptr);
   dog.runtime.set_speaker_wav(nullptr);
-  EXPECT_GE(dog.body->sensor_frames(), 60 * 31);
+  // The work counted: a sensor frame a cycle (handed to the socket endpoint, with no PC
+  // connected; the mailbox gets none), and the plan's action events.
+  EXPECT_EQ(dog.body->sensor_frames() - frames_before, 60 * 31);
+  EXPECT_GE(events_taken, 15) << "the plan changes action 15 times";
 }

@@ -21,11 +21,14 @@ struct RunningBody {
       throw std::runtime_error(std::string(hal::result_code_name(result.code)) + ": " + result.reason);
   }
   // Reads frames for `seconds` of simulated time, deriving stimuli and keeping events.
+  static int updates_in_s(double seconds) {
+    return static_cast<int>(seconds * 1000.0 / ers7::kSensorUpdateMs + 0.5);
+  }
   void run_s(double seconds, actions::Action command = actions::kNone) {
-    const int frames = static_cast<int>(seconds * 1000.0 / ers7::kSensorUpdateMs + 0.5);
+    const int frames = updates_in_s(seconds);
     for (int i = 0; i < frames; ++i) {
       if (command != actions::kNone) body.command(command);
-      body.read_update(frame);
+      if (body.read_update(frame)) ++updates_read;
       stimuli = deriver.derive(frame);
       for (int s = 0; s < hal::kStimulusCount; ++s) {
         if (stimuli[static_cast<std::size_t>(s)] > 0) ever_on[static_cast<std::size_t>(s)] = true;
@@ -49,6 +52,7 @@ struct RunningBody {
   sim::SimBody body;
   hal::StimulusDeriver deriver;
   hal::SensorUpdate frame;
+  long updates_read = 0;  // read_update() calls that gave an update
   hal::Stimuli stimuli{};
   std::array<bool, hal::kStimulusCount> ever_on{};
   std::vector<actions::ActionEvent> events;

@@ -4,14 +4,34 @@
 #include <cstdlib>
 #include <new>
 
+#if defined(__SANITIZE_ADDRESS__)
+// ASan owns malloc, so it cannot be replaced here; its allocator calls hooks instead,
+// for every malloc, calloc, realloc, aligned allocation and operator new. GCC ships
+// the library function but not clang's header that declares it.
+#if __has_include(<sanitizer/allocator_interface.h>)
+#include <sanitizer/allocator_interface.h>
+#else
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+#endif
+#endif
+
 namespace {
 std::atomic<long> g_allocations{0};
 thread_local long t_allocations = 0;  // a plain zero-initialised TLS word: reading it never allocates
-#if !defined(__SANITIZE_ADDRESS__)
 void note() {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   ++t_allocations;
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+void on_sanitizer_malloc(const volatile void*, std::size_t) { note(); }
+void on_sanitizer_free(const volatile void*) {}
+// Installed before main (tests count after it); false if the runtime refused.
+const bool g_hooked = __sanitizer_install_malloc_and_free_hooks(on_sanitizer_malloc, on_sanitizer_free) > 0;
+#else
+constexpr bool g_hooked = false;
 #endif
 }  // namespace
 
@@ -19,7 +39,7 @@ namespace klopfdog::test {
 long allocations_so_far() { return g_allocations.load(std::memory_order_relaxed); }
 long allocations_on_this_thread() { return t_allocations; }
 #if defined(__SANITIZE_ADDRESS__)
-bool counts_malloc() { return false; }
+bool counts_malloc() { return g_hooked; }
 #else
 bool counts_malloc() { return true; }
 #endif
@@ -63,12 +83,11 @@ void free(void* pointer) { __libc_free(pointer); }
 }
 #endif
 
-// operator new is counted in every build. It allocates through malloc directly
-// so that a new is counted once, not twice.
+// operator new is counted in every build, once: through the real allocator
+// directly, or under ASan through malloc, which the hook counts.
 namespace {
 void* allocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  ++t_allocations;
+  if (!g_hooked) note();  // under ASan's hook the malloc below is counted already
 #if defined(__SANITIZE_ADDRESS__)
   void* pointer = std::malloc(size ? size : 1);
 #else

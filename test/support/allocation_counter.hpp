@@ -1,13 +1,14 @@
 // Counts heap allocations made by this process while a scope is open: every
-// operator new, and (outside sanitizer builds, which own malloc themselves) every
-// malloc, calloc, realloc and aligned allocation. Linked only into test binaries.
+// operator new, malloc, calloc, realloc and aligned allocation. Outside ASan it
+// replaces malloc; under ASan, which owns malloc, it counts through the sanitizer's
+// malloc hook. Linked only into test binaries.
 #pragma once
 
 namespace klopfdog::test {
 
 long allocations_so_far();          // since the process started, every thread
 long allocations_on_this_thread();  // since this thread started
-bool counts_malloc();               // false in sanitizer builds: only operator new is counted there
+bool counts_malloc();               // false only if ASan refused the hook: then only operator new counts
 
 class AllocationScope {
  public:
