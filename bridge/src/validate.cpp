@@ -27,8 +27,8 @@ bool names_action(std::int8_t action, const std::string& name) noexcept {
 }
 
 bool is_touch_sensor(const std::string& name) noexcept {
-  return name == "head" || name == "back_front" || name == "back_middle" || name == "back_rear" ||
-         name == "chin";
+  hal::TouchSensor sensor;
+  return hal::parse_touch_sensor(name, &sensor);
 }
 
 const char* validate_sample(const lcmt_sensor_sample& sample) noexcept {

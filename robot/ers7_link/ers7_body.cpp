@@ -480,9 +480,9 @@ void Ers7Body::Link::detect_ball() {
   const int scale = ers7::kCameraWidth / image_width;
   range.min_pixels = std::max(3, vision::BallColourRange{}.min_pixels / (scale * scale));
   detector.set_range(range);
-  const vision::BallObservation seen = detector.detect(bgr);
+  const hal::BallSighting seen = detector.detect(bgr);
   std::lock_guard lock(mutex);
-  ball = {seen.seen, seen.x, seen.y, seen.area};
+  ball = seen;
   ball_time = Clock::now();
   ++health.camera_images;
   health.balls_seen += seen.seen;

@@ -17,11 +17,11 @@ void BallDetector::reserve(cv::Size size) {
   labels_.create(size, CV_32SC1);
 }
 
-BallObservation BallDetector::detect(const cv::Mat& bgr) {
+hal::BallSighting BallDetector::detect(const cv::Mat& bgr) {
   return detect(bgr, cv::Rect(0, 0, bgr.cols, bgr.rows));
 }
 
-BallObservation BallDetector::detect(const cv::Mat& bgr, cv::Rect search) {
+hal::BallSighting BallDetector::detect(const cv::Mat& bgr, cv::Rect search) {
   CV_Assert(bgr.type() == CV_8UC3 && !bgr.empty());
   reserve(bgr.size());
   search &= cv::Rect(0, 0, bgr.cols, bgr.rows);
@@ -71,7 +71,7 @@ int BallDetector::threshold_chroma(cv::Rect search) {
   return ball_coloured;
 }
 
-BallObservation BallDetector::largest_blob(cv::Size size) {
+hal::BallSighting BallDetector::largest_blob(cv::Size size) {
   // ROIs of the detector's own images: headers only, no pixels are copied or allocated.
   cv::Mat labels = labels_(colour_box_);
   const int count =
@@ -86,7 +86,7 @@ BallObservation BallDetector::largest_blob(cv::Size size) {
     }
   }
   if (best_area < range_.min_pixels) return {};
-  BallObservation ball;
+  hal::BallSighting ball;
   ball.seen = true;
   ball.pixel_count = best_area;
   ball.pixel_x = colour_box_.x + centroids_.at<double>(best, 0);

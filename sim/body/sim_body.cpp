@@ -23,7 +23,6 @@ struct SimBody::Parts {
   std::unique_ptr<CameraRenderer> camera;
   vision::BallDetector detector;
   CameraScene scene;
-  cv::Mat no_image;
   int renders = 0;
   int skipped_renders = 0;
 };
@@ -141,11 +140,11 @@ void SimBody::step_frame(hal::SensorSample& sample) noexcept {
   sample.joint_angles_rad = s.joint_angles_rad;
   sample.accelerometer_mps2 = {s.accelerometer_mps2.x, s.accelerometer_mps2.y, s.accelerometer_mps2.z};
   sample.paw_contact = s.paw_contact;
-  sample.head_touch = s.touch_raw[static_cast<std::size_t>(TouchSensor::kHead)];
-  sample.back_front_touch = s.touch_raw[static_cast<std::size_t>(TouchSensor::kBackFront)];
-  sample.back_middle_touch = s.touch_raw[static_cast<std::size_t>(TouchSensor::kBackMiddle)];
-  sample.back_rear_touch = s.touch_raw[static_cast<std::size_t>(TouchSensor::kBackRear)];
-  sample.chin = s.touch_raw[static_cast<std::size_t>(TouchSensor::kChin)] > 0;
+  sample.head_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kHead)];
+  sample.back_front_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kBackFront)];
+  sample.back_middle_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kBackMiddle)];
+  sample.back_rear_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kBackRear)];
+  sample.chin = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kChin)] > 0;
   sample.chest_distance_m = s.chest_ir_mm / 1000.0;
   sample.head_near_distance_m = s.head_near_ir_mm / 1000.0;
   sample.head_far_distance_m = s.head_far_ir_mm / 1000.0;
@@ -164,9 +163,7 @@ void SimBody::update_camera(hal::SensorUpdate& frame) noexcept {
   // Only the pixels the ball can cover are rendered and searched: the answer is the
   // full frame's (test/vision: BallRegion), at a fraction of the cost.
   if (const auto region = ball_image_region(parts_->scene)) {
-    const vision::BallObservation seen =
-        parts_->detector.detect(parts_->camera->render_region(parts_->scene, *region), *region);
-    sighting = {seen.seen, seen.x, seen.y, seen.area};
+    sighting = parts_->detector.detect(parts_->camera->render_region(parts_->scene, *region), *region);
     ++parts_->renders;
   } else {
     ++parts_->skipped_renders;

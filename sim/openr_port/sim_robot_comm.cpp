@@ -18,17 +18,17 @@ SceneVector scene_vector(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 // A sensor channel's value in OPEN-R's units.
 std::int32_t channel_value(const WorldSample& s, SensorChannel channel) {
-  const auto touch = [&](TouchSensor t) { return s.touch_raw[static_cast<std::size_t>(t)]; };
+  const auto touch = [&](hal::TouchSensor t) { return s.touch_raw[static_cast<std::size_t>(t)]; };
   switch (channel) {
     case SensorChannel::kAccelForward: return micro(s.accelerometer_mps2.x);
     case SensorChannel::kAccelLeft: return micro(s.accelerometer_mps2.y);
     case SensorChannel::kAccelUp: return micro(s.accelerometer_mps2.z);
     case SensorChannel::kChestIr: return micro(s.chest_ir_mm / 1000.0);
-    case SensorChannel::kHeadTouch: return touch(TouchSensor::kHead);
-    case SensorChannel::kBackFrontTouch: return touch(TouchSensor::kBackFront);
-    case SensorChannel::kBackMiddleTouch: return touch(TouchSensor::kBackMiddle);
-    case SensorChannel::kBackRearTouch: return touch(TouchSensor::kBackRear);
-    case SensorChannel::kChin: return touch(TouchSensor::kChin) > 0 ? 1 : 0;
+    case SensorChannel::kHeadTouch: return touch(hal::TouchSensor::kHead);
+    case SensorChannel::kBackFrontTouch: return touch(hal::TouchSensor::kBackFront);
+    case SensorChannel::kBackMiddleTouch: return touch(hal::TouchSensor::kBackMiddle);
+    case SensorChannel::kBackRearTouch: return touch(hal::TouchSensor::kBackRear);
+    case SensorChannel::kChin: return touch(hal::TouchSensor::kChin) > 0 ? 1 : 0;
     case SensorChannel::kWirelessSwitch: return 0;  // oswitchOFF
     case SensorChannel::kHeadNearIr: return micro(s.head_near_ir_mm / 1000.0);
     case SensorChannel::kHeadFarIr: return micro(s.head_far_ir_mm / 1000.0);

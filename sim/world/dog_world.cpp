@@ -10,21 +10,6 @@
 namespace klopfdog::sim {
 
 namespace {
-const char* const kTouchSensorNames[kTouchSensorCount] = {"head", "back_front", "back_middle", "back_rear",
-                                                          "chin"};
-}  // namespace
-
-const char* touch_sensor_name(TouchSensor sensor) { return kTouchSensorNames[static_cast<int>(sensor)]; }
-
-bool parse_touch_sensor(const std::string& name, TouchSensor* sensor) {
-  for (int t = 0; t < kTouchSensorCount; ++t) {
-    if (name != kTouchSensorNames[t]) continue;
-    *sensor = static_cast<TouchSensor>(t);
-    return true;
-  }
-  return false;
-}
-namespace {
 
 using detail::DogModel;
 using detail::GeomRole;
@@ -130,7 +115,7 @@ struct DogWorld::Impl {
   bool hand_at_chest = false;
   bool ball_shown = false;
   Vec3 ball_position{0, 0, -100};
-  std::array<bool, kTouchSensorCount> pressed{};
+  std::array<bool, hal::kTouchSensorCount> pressed{};
 
   std::uint64_t noise_state = 0;
   unsigned long solver_seed = 0;
@@ -380,7 +365,7 @@ void DogWorld::Impl::refresh_sensors() {
   frame.head_near_ir_mm = clamp_mm(ahead, kHeadNearIrMinMm, kHeadNearIrMaxMm);
   frame.head_far_ir_mm = clamp_mm(ahead, kHeadFarIrMinMm, kHeadFarIrMaxMm);
 
-  for (int s = 0; s < kTouchSensorCount; ++s) frame.touch_raw[s] = touch_value(pressed[s]);
+  for (int s = 0; s < hal::kTouchSensorCount; ++s) frame.touch_raw[s] = touch_value(pressed[s]);
   frame.ball_position = ball_position;
   frame.ball_visible = ball_shown;
 }
@@ -465,8 +450,8 @@ ShapeBox DogWorld::head_box() const {
   return {to_vec(dGeomGetPosition(g)), detail::kHeadHalfExtents, to_rotation(dGeomGetRotation(g))};
 }
 
-void Trainer::press(TouchSensor sensor) { world_->impl_->pressed[static_cast<int>(sensor)] = true; }
-void Trainer::release(TouchSensor sensor) { world_->impl_->pressed[static_cast<int>(sensor)] = false; }
+void Trainer::press(hal::TouchSensor sensor) { world_->impl_->pressed[static_cast<int>(sensor)] = true; }
+void Trainer::release(hal::TouchSensor sensor) { world_->impl_->pressed[static_cast<int>(sensor)] = false; }
 void Trainer::release_all() { world_->impl_->pressed.fill(false); }
 
 void Trainer::hold_hand_at_chest() {

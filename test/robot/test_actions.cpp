@@ -138,3 +138,15 @@ TEST(Actions, NamesRoundTrip) {
   actions::Action unused;
   EXPECT_FALSE(actions::parse_action("roll", &unused));
 }
+
+// One list of the actions a brain drives, in the task's order, each named and parsed alike.
+TEST(Actions, TheBrainsActionsAreForwardSitBackward) {
+  ASSERT_EQ(actions::kBrainActionCount, 3);
+  const char* const names[] = {"forward", "sit", "backward"};
+  for (int i = 0; i < actions::kBrainActionCount; ++i) {
+    EXPECT_STREQ(actions::action_name(actions::kBrainActions[i]), names[i]);
+    actions::Action parsed = actions::kNone;
+    ASSERT_TRUE(actions::parse_action(names[i], &parsed));
+    EXPECT_EQ(parsed, actions::kBrainActions[i]);
+  }
+}

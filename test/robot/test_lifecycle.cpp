@@ -1,5 +1,6 @@
-// The lifecycle's one transition table (hal::check_transition), which every body
-// uses: each transition from each state, allowed or refused with its reason.
+// What hal.hpp defines for every body: the lifecycle's one transition table
+// (hal::check_transition: each transition from each state, allowed or refused with
+// its reason), its results, and the one list of touch sensors.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -59,4 +60,22 @@ TEST(Lifecycle, ResultsSayWhatTheyAre) {
   EXPECT_STREQ(hal::result_code_name(hal::ResultCode::kSuccess), "success");
   EXPECT_STREQ(hal::result_code_name(hal::ResultCode::kFailure), "failure");
   EXPECT_STREQ(hal::result_code_name(hal::ResultCode::kError), "error");
+}
+
+// One list of touch sensors, in SensorSample's order, with the trainer commands' names.
+TEST(TouchSensors, NamesParseBackAndOthersAreRefused) {
+  const char* const names[] = {"head", "back_front", "back_middle", "back_rear", "chin"};
+  ASSERT_EQ(hal::kTouchSensorCount, 5);
+  for (int t = 0; t < hal::kTouchSensorCount; ++t) {
+    const auto sensor = static_cast<hal::TouchSensor>(t);
+    EXPECT_STREQ(hal::touch_sensor_name(sensor), names[t]);
+    hal::TouchSensor parsed = hal::TouchSensor::kCount;
+    ASSERT_TRUE(hal::parse_touch_sensor(names[t], &parsed));
+    EXPECT_EQ(parsed, sensor);
+  }
+  hal::TouchSensor untouched = hal::TouchSensor::kChin;
+  for (const char* other : {"", "back", "Head", "chest", "head "}) {
+    EXPECT_FALSE(hal::parse_touch_sensor(other, &untouched)) << other;
+    EXPECT_EQ(untouched, hal::TouchSensor::kChin) << "left alone";
+  }
 }

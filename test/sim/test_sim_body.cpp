@@ -117,14 +117,14 @@ TEST(SimBody, FramesComeEvery32msWithFourSamples) {
 
 TEST(SimBody, EachTrainerPressShowsOnItsOwnStimulusOnly) {
   struct Case {
-    sim::TouchSensor sensor;
+    hal::TouchSensor sensor;
     Stimulus stimulus;
   };
-  const Case cases[] = {{sim::TouchSensor::kHead, Stimulus::kHead},
-                        {sim::TouchSensor::kBackFront, Stimulus::kBackFront},
-                        {sim::TouchSensor::kBackMiddle, Stimulus::kBackMiddle},
-                        {sim::TouchSensor::kBackRear, Stimulus::kBackRear},
-                        {sim::TouchSensor::kChin, Stimulus::kChin}};
+  const Case cases[] = {{hal::TouchSensor::kHead, Stimulus::kHead},
+                        {hal::TouchSensor::kBackFront, Stimulus::kBackFront},
+                        {hal::TouchSensor::kBackMiddle, Stimulus::kBackMiddle},
+                        {hal::TouchSensor::kBackRear, Stimulus::kBackRear},
+                        {hal::TouchSensor::kChin, Stimulus::kChin}};
   RunningBody dog;
   dog.run_s(0.5);
   for (const auto& c : cases) {

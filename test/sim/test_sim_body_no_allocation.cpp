@@ -8,19 +8,30 @@
 using namespace klopfdog;
 
 namespace {
-// A session's worth of frames: walking, sitting, standing, with trainer presses.
+// A session's worth of frames: walking, sitting, standing, with trainer presses;
+// 16 runs of 1.5 s of simulated time.
+const long kSessionUpdates = 16 * test::RunningBody::updates_in_s(1.5);
+
 long allocations_over_a_session(test::RunningBody& dog) {
+  const long updates_before = dog.updates_read;
+  dog.forget();
   test::AllocationScope scope;
   const actions::Action plan[] = {actions::kForward, actions::kSit, actions::kStand, actions::kBackward};
   for (int round = 0; round < 2; ++round) {
     for (const auto action : plan) {
-      dog.body.trainer().press(sim::TouchSensor::kBackFront);
+      dog.body.trainer().press(hal::TouchSensor::kBackFront);
       dog.run_s(1.5, action);
-      dog.body.trainer().release(sim::TouchSensor::kBackFront);
+      dog.body.trainer().release(hal::TouchSensor::kBackFront);
       dog.run_s(1.5);
     }
   }
-  return scope.count();
+  const long allocations = scope.count();
+  // The work counted: every update read, the presses felt, the plan's actions done.
+  EXPECT_EQ(dog.updates_read - updates_before, kSessionUpdates);
+  EXPECT_TRUE(dog.was_ever_on(hal::Stimulus::kBackFront));
+  EXPECT_GE(dog.count(actions::EventKind::kStarted, actions::kSit), 2);
+  EXPECT_GE(dog.count(actions::EventKind::kStarted, actions::kBackward), 2);
+  return allocations;
 }
 }  // namespace
 
@@ -54,8 +65,10 @@ TEST(SimBodyNoAllocation, ARenderedCameraFrameAllocatesOnlyInsideMesaAndConnecte
   dog.body.trainer().show_ball_in_front(0.4, 0.0, 0.2);
   dog.run_s(3.0);  // warm-up: Mesa compiles its shaders on the first frames
   const int renders_before = dog.body.ground_truth().renders;
+  const long updates_before = dog.updates_read;
   test::AllocationScope scope;
   dog.run_s(10.0);
+  EXPECT_EQ(dog.updates_read - updates_before, test::RunningBody::updates_in_s(10.0));
   const long allocations = scope.count();
   const int renders = dog.body.ground_truth().renders - renders_before;
   ASSERT_GT(renders, 250);

@@ -10,7 +10,7 @@ namespace {
 
 std::vector<double> trajectory(std::uint64_t seed) {
   DrivenDog dog(motion::kStand, config_for(motion::kStand, seed));
-  dog.world.trainer().press(TouchSensor::kBackMiddle);
+  dog.world.trainer().press(hal::TouchSensor::kBackMiddle);
   std::vector<double> samples;
   for (motion::Motion m : {motion::kWalkForward, motion::kSit, motion::kWalkBackward}) {
     dog.generator.request(m);

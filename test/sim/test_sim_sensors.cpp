@@ -9,17 +9,17 @@
 namespace klopfdog::sim::testing {
 namespace {
 
-const int kOnThreshold[kTouchSensorCount] = {ers7::kHeadTouchOn, ers7::kBackFrontTouchOn,
-                                             ers7::kBackMiddleTouchOn, ers7::kBackRearTouchOn, 1};
+const int kOnThreshold[hal::kTouchSensorCount] = {ers7::kHeadTouchOn, ers7::kBackFrontTouchOn,
+                                                  ers7::kBackMiddleTouchOn, ers7::kBackRearTouchOn, 1};
 
 TEST(SimSensors, EachPressReadsOnItsOwnSensorOnly) {
   DrivenDog dog;
   dog.run(0.2);
-  for (int s = 0; s < kTouchSensorCount; ++s) {
-    dog.world.trainer().press(TouchSensor(s));
+  for (int s = 0; s < hal::kTouchSensorCount; ++s) {
+    dog.world.trainer().press(hal::TouchSensor(s));
     dog.run(0.1);
     const WorldSample& f = dog.world.sensors();
-    for (int other = 0; other < kTouchSensorCount; ++other) {
+    for (int other = 0; other < hal::kTouchSensorCount; ++other) {
       if (other == s) {
         EXPECT_GE(f.touch_raw[other], 40);
         EXPECT_LE(f.touch_raw[other], 60);
@@ -29,9 +29,9 @@ TEST(SimSensors, EachPressReadsOnItsOwnSensorOnly) {
       }
     }
     EXPECT_GT(f.chest_ir_mm, kChestIrHandThresholdMm) << "pressing " << s << " shows on the chest";
-    dog.world.trainer().release(TouchSensor(s));
+    dog.world.trainer().release(hal::TouchSensor(s));
     dog.run(0.1);
-    for (int other = 0; other < kTouchSensorCount; ++other)
+    for (int other = 0; other < hal::kTouchSensorCount; ++other)
       EXPECT_EQ(dog.world.sensors().touch_raw[other], 0);
   }
 }
@@ -45,7 +45,7 @@ TEST(SimSensors, HandAtTheChestReadsCloseAndNothingElse) {
   EXPECT_EQ(f.chest_ir_hit, RayHit::kHand);
   EXPECT_LT(f.chest_ir_mm, kChestIrHandThresholdMm);
   EXPECT_GE(f.chest_ir_mm, ers7::kChestIrMinMm);
-  for (int s = 0; s < kTouchSensorCount; ++s) EXPECT_EQ(f.touch_raw[s], 0);
+  for (int s = 0; s < hal::kTouchSensorCount; ++s) EXPECT_EQ(f.touch_raw[s], 0);
   dog.world.trainer().remove_hand();
   dog.run(0.1);
   EXPECT_GT(dog.world.sensors().chest_ir_mm, kChestIrHandThresholdMm);

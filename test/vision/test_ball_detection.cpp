@@ -5,10 +5,10 @@
 #include "klopfdog/robot/vision.hpp"
 #include "scenes.hpp"
 
+using klopfdog::hal::BallSighting;
 using klopfdog::sim::CameraRenderer;
 using klopfdog::sim::CameraScene;
 using klopfdog::vision::BallDetector;
-using klopfdog::vision::BallObservation;
 
 namespace {
 
@@ -18,7 +18,7 @@ struct Placement {
   double up_deg;
 };
 
-BallObservation render_and_detect(const CameraScene& scene) {
+BallSighting render_and_detect(const CameraScene& scene) {
   static CameraRenderer renderer;
   static BallDetector detector;
   return detector.detect(renderer.render(scene));
@@ -37,7 +37,7 @@ TEST(BallDetection, FindsTheBallWithinThreePixelsOfItsProjection) {
         klopfdog::test::in_front_of_level_camera(scene, where.distance, where.right_deg, where.up_deg);
     const auto expected = klopfdog::sim::project_to_image(scene, scene.ball.centre);
     ASSERT_TRUE(expected);
-    const BallObservation ball = render_and_detect(scene);
+    const hal::BallSighting ball = render_and_detect(scene);
     SCOPED_TRACE(testing::Message() << "ball at " << where.distance << " m, " << where.right_deg
                                     << " deg right, " << where.up_deg << " deg up, projected to "
                                     << *expected);
@@ -62,7 +62,7 @@ TEST(BallDetection, FindsTheBallWithinThreePixelsOfItsProjection) {
 TEST(BallDetection, ImageCoordinatesPutTheTopLeftAtTheOrigin) {
   CameraScene scene = klopfdog::test::level_camera_scene();
   scene.ball.centre = klopfdog::test::in_front_of_level_camera(scene, 0.6, -20, 12);  // left and up
-  const BallObservation ball = render_and_detect(scene);
+  const BallSighting ball = render_and_detect(scene);
   ASSERT_TRUE(ball.seen);
   EXPECT_LT(ball.x, 0.3);
   EXPECT_LT(ball.y, 0.3);

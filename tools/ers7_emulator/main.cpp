@@ -213,8 +213,8 @@ void obey_trainer_line(sim::Trainer& hands, openr_host::Runtime& runtime, const 
     if ((verb == "press") != runtime.paused()) runtime.press_pause_button();  // down while held
     return;
   }
-  sim::TouchSensor sensor;
-  if (sim::parse_touch_sensor(argument, &sensor)) {
+  hal::TouchSensor sensor;
+  if (hal::parse_touch_sensor(argument, &sensor)) {
     if (verb == "press") return hands.press(sensor);
     if (verb == "release") return hands.release(sensor);
   }

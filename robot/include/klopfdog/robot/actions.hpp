@@ -30,6 +30,11 @@ namespace actions {
 
 enum Action { kNone = 0, kForward, kBackward, kSit, kStand, kStop, kActionCount };
 
+/* The actions a brain may drive a body with, which are also the three the study asks
+ * a subject for: one list, in the task's order. */
+enum { kBrainActionCount = 3 };
+static const Action kBrainActions[kBrainActionCount] = {kForward, kSit, kBackward};
+
 enum EventKind { kStarted = 0, kFinished, kPreempted, kRefused };
 
 enum Block { kNotBlocked = 0, kNotRunning, kFallen, kPaused, kEmergencyStop, kUnknownAction, kBlockCount };

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "klopfdog/robot/actions.hpp"
@@ -34,12 +35,40 @@ struct SensorSample {
   double head_far_distance_m = 1.5;                        // nose IR, far range
 };
 
-// The ball as the camera's detector saw it in the latest image.
+// The touch sensors a person touches, in the order of SensorSample's touch fields.
+// Their names are the ones trainer commands, the study and the stimuli use.
+enum class TouchSensor : std::uint8_t { kHead = 0, kBackFront, kBackMiddle, kBackRear, kChin, kCount };
+inline constexpr int kTouchSensorCount = static_cast<int>(TouchSensor::kCount);
+inline constexpr std::array<std::string_view, kTouchSensorCount> kTouchSensorNames{
+    "head", "back_front", "back_middle", "back_rear", "chin"};
+
+// Inline, so that code checking trainer commands (bridge/src/validate.cpp, also built
+// alone for the fuzzer) needs nothing linked for it.
+inline const char* touch_sensor_name(TouchSensor sensor) {
+  const auto index = static_cast<std::size_t>(sensor);
+  return index < kTouchSensorNames.size() ? kTouchSensorNames[index].data() : "unknown";
+}
+
+// False, leaving *sensor alone, for any other name.
+inline bool parse_touch_sensor(std::string_view name, TouchSensor* sensor) noexcept {
+  for (std::size_t t = 0; t < kTouchSensorNames.size(); ++t) {
+    if (name != kTouchSensorNames[t]) continue;
+    *sensor = static_cast<TouchSensor>(t);
+    return true;
+  }
+  return false;
+}
+
+// The ball as the camera's detector saw it in the latest image (vision::BallDetector
+// makes it, on the simulated and the real dog alike).
 struct BallSighting {
   bool seen = false;
-  double x = 0.0;     // centroid, normalised: 0 left .. 1 right
-  double y = 0.0;     // 0 top .. 1 bottom
-  double area = 0.0;  // fraction of the image
+  double x = 0.0;        // centroid, normalised: 0 left .. 1 right
+  double y = 0.0;        // 0 top .. 1 bottom
+  double area = 0.0;     // blob pixels as a fraction of all the image's pixels
+  double pixel_x = 0.0;  // centroid in pixels, (0, 0) the centre of the top-left pixel
+  double pixel_y = 0.0;
+  int pixel_count = 0;
 };
 
 // How the body stands, from the motion module: the stimuli need it (the chest IR

@@ -1,11 +1,11 @@
-// The one place where raw sensor frames become the brain's stimuli, each 0 or 1.
+// The one place where raw sensor updates become the brain's stimuli, each 0 or 1.
 //
 //   ball         the detector sees the ball, with at least ball.min_area of the image
 //   head         head touch sensor on (raw >= on; off again below off: hysteresis)
 //   back_front, back_middle, back_rear   the three back buttons, likewise
 //   back         any of the three back buttons
 //   chest        a hand at the chest: the chest IR reads closer than the posture's
-//                chest.hand_below_m in both of the frame's last two samples. The
+//                chest.hand_below_m in both of the update's last two samples. The
 //                thresholds sit below what the floor or a wall reads in each posture, so
 //                sitting, lying or walking up to a wall never fakes it.
 //   chin         chin switch closed
@@ -36,8 +36,6 @@ enum class Stimulus : int {
 inline constexpr int kStimulusCount = static_cast<int>(Stimulus::kCount);
 inline constexpr std::array<std::string_view, kStimulusCount> kStimulusNames{
     "ball", "head", "back_front", "back_middle", "back_rear", "back", "chest", "chin"};
-// The actions a brain may drive a body with.
-inline constexpr std::array<std::string_view, 3> kBrainActions{"forward", "backward", "sit"};
 
 using Stimuli = std::array<double, kStimulusCount>;
 
@@ -45,15 +43,14 @@ class StimulusDeriver {
  public:
   explicit StimulusDeriver(const Calibration& calibration) : calibration_(calibration) {}
 
-  // Derives the stimuli of one frame. Keeps the touch sensors' on/off state between
-  // frames for the hysteresis; allocates nothing.
-  const Stimuli& derive(const SensorUpdate& frame) noexcept;
+  // Derives the stimuli of one sensor update. Keeps the touch sensors' on/off state between
+  // updates for the hysteresis; allocates nothing.
+  const Stimuli& derive(const SensorUpdate& update) noexcept;
   const Stimuli& stimuli() const noexcept { return stimuli_; }
-  void reset() noexcept;
 
  private:
   bool touch(int index, int raw, const TouchThreshold& threshold) noexcept;
-  bool hand_at_chest(const SensorUpdate& frame) const noexcept;
+  bool hand_at_chest(const SensorUpdate& update) const noexcept;
 
   Calibration calibration_;
   std::array<bool, 4> touch_on_{};  // head, back front, middle, rear

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "klopfdog/robot/hal.hpp"
+
 namespace klopfdog::vision {
 
 // A box in YCrCb chroma that the ball's pixels fall in. The default is the colour
@@ -25,15 +27,6 @@ struct BallColourRange {
 // Normalised coordinates: x right and y down, both in [0, 1], with (0, 0) the top-left
 // corner of the image and (1, 1) the bottom-right one; a pixel centre (u, v) maps to
 // ((u + 0.5) / width, (v + 0.5) / height).
-struct BallObservation {
-  bool seen = false;
-  double x = 0.0;
-  double y = 0.0;
-  double area = 0.0;     // blob pixels as a fraction of all the image's pixels
-  double pixel_x = 0.0;  // centroid in pixels, (0, 0) the centre of the top-left pixel
-  double pixel_y = 0.0;
-  int pixel_count = 0;
-};
 
 // Finds the largest blob of ball colour in a BGR image (CV_8UC3, any resolution).
 // Working images are kept between frames: after the first frame of a given size the
@@ -43,10 +36,10 @@ class BallDetector {
  public:
   explicit BallDetector(BallColourRange range = {}, cv::Size expected_size = {208, 160});
 
-  BallObservation detect(const cv::Mat& bgr);
+  hal::BallSighting detect(const cv::Mat& bgr);
   // Looks only inside `search` (clipped to the image): pixels outside it are never
   // the ball. Coordinates and area still refer to the whole image.
-  BallObservation detect(const cv::Mat& bgr, cv::Rect search);
+  hal::BallSighting detect(const cv::Mat& bgr, cv::Rect search);
 
   void set_range(const BallColourRange& range) { range_ = range; }
   const BallColourRange& range() const { return range_; }
@@ -58,7 +51,7 @@ class BallDetector {
   void reserve(cv::Size size);
   int threshold_chroma(
       cv::Rect search);  // fills mask_ from ycrcb_, returns the number of ball-coloured pixels
-  BallObservation largest_blob(cv::Size size);
+  hal::BallSighting largest_blob(cv::Size size);
 
   BallColourRange range_;
   cv::Mat ycrcb_;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "klopfdog/robot/ers7.hpp"
+#include "klopfdog/robot/hal.hpp"
 
 namespace klopfdog::sim {
 
@@ -36,12 +37,6 @@ inline constexpr double kHeadNearIrMaxMm = 500.0;
 inline constexpr double kHeadFarIrMinMm = 200.0;
 inline constexpr double kHeadFarIrMaxMm = 1500.0;
 inline constexpr double kBallRadius = 0.04;
-
-enum class TouchSensor { kHead = 0, kBackFront, kBackMiddle, kBackRear, kChin, kCount };
-inline constexpr int kTouchSensorCount = static_cast<int>(TouchSensor::kCount);
-// The names trainer commands use: head, back_front, back_middle, back_rear, chin.
-const char* touch_sensor_name(TouchSensor sensor);
-bool parse_touch_sensor(const std::string& name, TouchSensor* sensor);  // false for any other name
 
 // What a distance ray hit. The dog's own body is invisible to its rays.
 enum class RayHit { kNothing = 0, kFloor, kWall, kHand, kBall };
@@ -71,7 +66,7 @@ struct WorldSample {
   RayHit chest_ir_hit = RayHit::kNothing;
   double head_near_ir_mm = kHeadNearIrMaxMm;
   double head_far_ir_mm = kHeadFarIrMaxMm;
-  std::array<int, kTouchSensorCount> touch_raw{};  // 0 released, about 40..60 pressed
+  std::array<int, hal::kTouchSensorCount> touch_raw{};  // 0 released, about 40..60 pressed
   BodyState torso;
   NoseCameraPose camera;
   Vec3 ball_position;
@@ -104,8 +99,8 @@ class DogWorld;
 // The hands of the person training the dog.
 class Trainer {
  public:
-  void press(TouchSensor sensor);
-  void release(TouchSensor sensor);
+  void press(hal::TouchSensor sensor);
+  void release(hal::TouchSensor sensor);
   void release_all();
   // A hand held just in front of the chest, following the dog, seen only by the chest IR.
   void hold_hand_at_chest();
