@@ -141,7 +141,7 @@ ReplayResult replay_study_log(const std::string& log_path, const core::StudySets
         for (; next < installs.size() && installs[next].after_frame_number < f.frame_number; ++next) {
           brain.select(installs[next].select);
         }
-        brain.on_frame(f);
+        brain.on_update(f);
       },
       {}, "klopfdog replay");
   for (; next < installs.size() && installs[next].after_frame_number <= first_frame_after; ++next) {
@@ -178,7 +178,7 @@ ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& co
   sink.attach(brain.network());
   if (trace) core::write_trace_header(*trace, brain.network(), config);
   Inbox<lcmt_sensor_frame> frames(
-      nullptr, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { brain.on_frame(f); }, {},
+      nullptr, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { brain.on_update(f); }, {},
       "klopfdog replay");
   while (Event event{lcm_eventlog_read_next_event(log.get())}) {
     const auto channel = channel_of(*event);

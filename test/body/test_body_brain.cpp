@@ -138,6 +138,59 @@ TEST(BodyBrain, TheBodyStopsTheDogWhenTheBrainFallsSilent) {
       << "the dog stands still";
 }
 
+// In every pace the body stops the dog after 500 ms of the brain's silence (here a
+// brain that hangs: SIGSTOP), and when the brain comes back (SIGCONT) the watchdog
+// clears and the dog obeys the brain again. Deadlines only, generous ones.
+class Watchdog : public ::testing::TestWithParam<const char*> {
+ protected:
+  static int port_for(const std::string& pace) {
+    return pace == "lockstep" ? 7716 : pace == "fast" ? 7717 : 7718;
+  }
+  static bool tripped(const Trainer& person) {
+    return person.body_heartbeat() && person.body_heartbeat()->watchdog == lcmt_heartbeat::WATCHDOG_TRIPPED;
+  }
+  static bool ok(const Trainer& person) {
+    return person.body_heartbeat() && person.body_heartbeat()->watchdog == lcmt_heartbeat::WATCHDOG_OK;
+  }
+};
+
+TEST_P(Watchdog, StopsTheDogWhenTheBrainHangsAndClearsWhenItComesBack) {
+  const std::string pace = GetParam();
+  const auto url = test::test_url(port_for(pace));
+  Trainer person(url);
+  auto brain = start_brain(url);
+  auto body = start_body(url, pace.c_str());
+  ASSERT_TRUE(brain.started() && body.started());
+  ASSERT_TRUE(person.wait_body_s(1.0)) << "no frames from the body";
+  person.hand_at_chest(true);  // the backward US: the brain keeps selecting backward
+  ASSERT_TRUE(person.wait_for([&] { return person.action() == actions::kBackward; }))
+      << "the brain never made the dog walk backward";
+  ASSERT_TRUE(person.wait_for([&] { return ok(person); })) << "the watchdog is not OK with the brain talking";
+
+  brain.signal(SIGSTOP);
+  ASSERT_TRUE(person.wait_for([&] { return tripped(person); }, 10s))
+      << pace << ": the watchdog never tripped";
+  EXPECT_NE(person.body_heartbeat()->text.find("brain silent"), std::string::npos)
+      << person.body_heartbeat()->text;
+  EXPECT_TRUE(person.wait_for([&] { return person.action() == actions::kStop; }, 10s))
+      << pace << ": the dog was not stopped";
+  ASSERT_TRUE(person.wait_body_s(2.0)) << pace << ": the body stopped sending frames while the brain hung";
+  EXPECT_NE(person.posture(), static_cast<std::int8_t>(hal::Posture::kWalking)) << "the dog stands still";
+  EXPECT_TRUE(tripped(person)) << "the watchdog cleared with the brain still silent";
+
+  brain.signal(SIGCONT);
+  EXPECT_TRUE(person.wait_for([&] { return ok(person); })) << pace << ": the watchdog did not clear";
+  EXPECT_TRUE(person.wait_for([&] { return person.action() == actions::kBackward; }))
+      << pace << ": the dog does not obey the brain again";
+  EXPECT_TRUE(brain.running());
+  EXPECT_TRUE(body.running());
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPace, Watchdog, ::testing::Values("lockstep", "fast", "wall"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           return std::string(info.param);
+                         });
+
 TEST(BodyBrain, TheBrainKeepsWhatItLearnedWhenTheBodyRestarts) {
   const auto url = test::test_url(7713);
   Trainer person(url);
@@ -167,7 +220,7 @@ TEST(BodyBrain, TheBodySurvivesMalformedMessagesOnEveryChannelItHears) {
   Trainer person(url);
   auto body = start_body(url, "fast");
   ASSERT_TRUE(person.wait_body_s(0.5));
-  bridge::Transport sender(url);
+  bridge::LcmTransport sender(url);
   const bridge::Channels channels;
   lcmt_action_command command;
   bridge::prepare(command);

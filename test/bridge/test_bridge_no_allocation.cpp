@@ -57,38 +57,40 @@ class CountingSink final : public bridge::BrainSink {
 
 TEST(BridgeNoAllocation, DecodeStepEncodeAllocatesNothing) {
   const auto config = core::load_brain_config(test::config_path("natural-training.yaml"));
-  bridge::Transport transport(test::test_url(7721));
+  bridge::LcmTransport transport(test::test_url(7721));
   bridge::Publisher publisher(transport);
   CountingSink sink(publisher);
   bridge::BrainNode brain(config, sink);
   bridge::Inbox<lcmt_sensor_frame> inbox(nullptr, "SENSOR_FRAME",
-                                         [&](const lcmt_sensor_frame& f) { brain.on_frame(f); });
+                                         [&](const lcmt_sensor_frame& f) { brain.on_update(f); });
   const auto frames = scripted_frames(3000);
   for (int i = 0; i < 300; ++i)
     inbox.accept(frames[static_cast<std::size_t>(i)].data(), frames[static_cast<std::size_t>(i)].size());
 
+  const auto before = sink;
   AllocationScope scope;
   for (std::size_t i = 300; i < frames.size(); ++i) {
     inbox.accept(frames[i].data(), frames[i].size());
-    (void)brain.heartbeat(inbox.counters(), lcmt_heartbeat::STATE_RUNNING, "");
+    (void)brain.heartbeat(inbox.counters(), 0, lcmt_heartbeat::STATE_RUNNING, "");
   }
   EXPECT_EQ(scope.count(), 0) << "malloc counted: " << test::counts_malloc();
+  // The counted frames did the work: every one accepted, a step every third (96 ms).
   EXPECT_EQ(inbox.counters().accepted, 3000);
-  EXPECT_EQ(sink.states, 1000);
-  EXPECT_EQ(sink.commands, 1000);
-  EXPECT_GT(sink.events, 100);
+  EXPECT_EQ(sink.states - before.states, 900);
+  EXPECT_EQ(sink.commands - before.commands, 900);
+  EXPECT_GT(sink.events - before.events, 90);
 }
 
 // A study brain's set swaps: each BRAIN_SELECT is decoded, installs a prepared
 // brain afresh and its answer is encoded, between frames, all without allocating.
 TEST(BridgeNoAllocation, StudyBrainSwapsAllocateNothing) {
   const auto sets = core::load_study_sets(test::config_path("study-sets.yaml"));
-  bridge::Transport transport(test::test_url(7724));
+  bridge::LcmTransport transport(test::test_url(7724));
   bridge::Publisher publisher(transport);
   CountingSink sink(publisher);
   bridge::StudyBrain brain(sets, sink);
   bridge::Inbox<lcmt_sensor_frame> frames_in(nullptr, "SENSOR_FRAME",
-                                             [&](const lcmt_sensor_frame& f) { brain.on_frame(f); });
+                                             [&](const lcmt_sensor_frame& f) { brain.on_update(f); });
   long long accepted = 0;
   bridge::Inbox<lcmt_brain_select> selects_in(nullptr, "BRAIN_SELECT", [&](const lcmt_brain_select& r) {
     const auto& answer = brain.select(r);
@@ -123,13 +125,18 @@ TEST(BridgeNoAllocation, StudyBrainSwapsAllocateNothing) {
     }
   };
   run(0, 50 * selects.size());  // every prepared brain has run once
+  const auto before = sink;
+  const auto accepted_before = accepted;
   AllocationScope scope;
   run(50 * selects.size(), frames.size());
   EXPECT_EQ(scope.count(), 0) << "malloc counted: " << test::counts_malloc();
   EXPECT_EQ(selects.size(), 8u) << "2 sets x (training + 3 behaviours alone)";
   EXPECT_EQ(accepted, 60) << "every select accepted";
+  EXPECT_EQ(accepted - accepted_before, 52) << "the swaps counted: one every 50 frames";
   EXPECT_EQ(brain.installs(), 60);
-  EXPECT_GT(sink.states, 900);
+  EXPECT_EQ(frames_in.counters().accepted, 3000);
+  EXPECT_GT(sink.states - before.states, 800) << "the counted frames stepped the brains";
+  EXPECT_EQ(sink.commands - before.commands, sink.states - before.states);
 }
 
 // The whole live path over LCM: the body publishes frames, the brain handles them
@@ -138,18 +145,18 @@ TEST(BridgeNoAllocation, LivePathOverLcmAllocatesNothing) {
   const auto config = core::load_brain_config(test::config_path("natural-training.yaml"));
   const auto url = test::test_url(7722);
   bridge::Channels channels;
-  bridge::Transport brain_transport(url);
+  bridge::LcmTransport brain_transport(url);
   bridge::Publisher brain_publisher(brain_transport);
   bridge::LcmBrainSink sink(brain_publisher, channels);
   bridge::BrainNode brain(config, sink);
   std::optional<bridge::Inbox<lcmt_sensor_frame>> frames_in;
   frames_in.emplace(&brain_transport, channels.sensor_frame, [&](const lcmt_sensor_frame& f) {
-    brain.on_frame(f);
+    brain.on_update(f);
     brain_publisher.publish(channels.brain_heartbeat,
-                            brain.heartbeat(frames_in->counters(), lcmt_heartbeat::STATE_RUNNING, ""));
+                            brain.heartbeat(frames_in->counters(), 0, lcmt_heartbeat::STATE_RUNNING, ""));
   });
 
-  bridge::Transport body_transport(url);
+  bridge::LcmTransport body_transport(url);
   std::int64_t acked = -1;
   long long commands = 0;
   bridge::Inbox<lcmt_heartbeat> acks(&body_transport, channels.brain_heartbeat,
@@ -169,10 +176,13 @@ TEST(BridgeNoAllocation, LivePathOverLcmAllocatesNothing) {
     }
   };
   run(0, 300);
+  const auto commands_before = commands;
   AllocationScope scope;
   run(300, frames.size());
   EXPECT_EQ(scope.count(), 0) << "malloc counted: " << test::counts_malloc();
   EXPECT_EQ(frames_in->counters().accepted, 1500);
+  EXPECT_EQ(acks.counters().accepted, frames_in->counters().accepted) << "one ack a frame";
+  EXPECT_GE(commands - commands_before, 399) << "a command a step, every third frame of the counted 1200";
   EXPECT_GE(commands, 499);
 }
 
@@ -188,21 +198,21 @@ TEST(BridgeNoAllocation, BodyLinkLockstepAllocatesNothing) {
   const auto config = core::load_brain_config(test::config_path("natural-training.yaml"));
   const auto url = test::test_url(7723);
   bridge::Channels channels;
-  bridge::Transport brain_transport(url);
+  bridge::LcmTransport brain_transport(url);
   bridge::Publisher brain_publisher(brain_transport);
   bridge::LcmBrainSink sink(brain_publisher, channels);
   bridge::BrainNode brain(config, sink);
   std::optional<bridge::Inbox<lcmt_sensor_frame>> frames_in;
   frames_in.emplace(&brain_transport, channels.sensor_frame, [&](const lcmt_sensor_frame& f) {
-    brain.on_frame(f);
+    brain.on_update(f);
     brain_publisher.publish(channels.brain_heartbeat,
-                            brain.heartbeat(frames_in->counters(), lcmt_heartbeat::STATE_RUNNING, ""));
+                            brain.heartbeat(frames_in->counters(), 0, lcmt_heartbeat::STATE_RUNNING, ""));
   });
-  bridge::Transport body_transport(url);
+  bridge::LcmTransport body_transport(url);
   long long commands = 0;
   bridge::BodyLink link(body_transport, channels, {[&](const lcmt_action_command&) { ++commands; }, {}});
 
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   frame.sample_count = 4;
   const auto run = [&](int from, int to) {
     for (int n = from; n < to; ++n) {
@@ -211,7 +221,7 @@ TEST(BridgeNoAllocation, BodyLinkLockstepAllocatesNothing) {
       hal::Stimuli stimuli{};
       stimuli[static_cast<int>(hal::Stimulus::kBackFront)] = n % 60 < 30 ? 1.0 : 0.0;
       stimuli[static_cast<int>(hal::Stimulus::kChin)] = n % 60 >= 6 && n % 60 < 36 ? 1.0 : 0.0;
-      link.publish_frame(frame, stimuli);
+      link.publish_update(frame, stimuli);
       for (int tries = 0; tries < 1000 && !link.acked(); ++tries) {
         brain_transport.handle(1);
         link.handle(0);
@@ -227,9 +237,11 @@ TEST(BridgeNoAllocation, BodyLinkLockstepAllocatesNothing) {
     brain_transport.handle(1);
     link.handle(0);
   }
+  const auto commands_before = commands;
   test::AllocationScope scope;
   run(300, 1500);
   EXPECT_EQ(scope.count(), 0) << "malloc counted: " << test::counts_malloc();
+  EXPECT_EQ(commands - commands_before, 400) << "a command a step, every third of the counted 1200 frames";
   EXPECT_EQ(commands, 500);
 }
 

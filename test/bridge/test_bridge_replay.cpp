@@ -85,7 +85,7 @@ std::vector<LogEvent> plain_session(const char* config_name) {
     if (event.channel != "SENSOR_FRAME") continue;
     writer.add(event.channel, event.data);
     lcmt_sensor_frame frame;
-    if (frame.decode(event.data.data(), 0, static_cast<int>(event.data.size())) >= 0) brain.on_frame(frame);
+    if (frame.decode(event.data.data(), 0, static_cast<int>(event.data.size())) >= 0) brain.on_update(frame);
   }
   return writer.events;
 }
