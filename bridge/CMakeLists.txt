@@ -74,13 +74,15 @@ add_library(klopfdog_bridge STATIC
   src/validate.cpp
   src/convert.cpp
   src/rate_limited_log.cpp
-  src/body_link.cpp)
+  src/body_link.cpp
+  src/body_loop.cpp)
 target_include_directories(klopfdog_bridge PUBLIC include)
 target_link_libraries(klopfdog_bridge PUBLIC klopfdog_lcmtypes klopfdog_hal klopfdog_core)
 klopfdog_warnings(klopfdog_bridge)
 
 # The brain's side of the bridge: sensor frames in, brain state and commands out.
 # Links the learning core only: no ODE, OSMesa or OpenCV.
-add_library(klopfdog_brain_node STATIC src/brain_node.cpp src/brain_replay.cpp src/study_brain.cpp)
+add_library(klopfdog_brain_node STATIC src/brain_node.cpp src/brain_runner.cpp src/brain_service.cpp src/brain_replay.cpp
+                                      src/study_brain.cpp)
 target_link_libraries(klopfdog_brain_node PUBLIC klopfdog_bridge klopfdog_core)
 klopfdog_warnings(klopfdog_brain_node)

@@ -43,45 +43,18 @@ target_link_libraries(klopfdog-ers7-emulator PRIVATE klopfdog_openr_host klopfdo
 target_compile_definitions(klopfdog-ers7-emulator PRIVATE KLOPFDOG_OPENR_STICK="${KLOPFDOG_OPENR_STICK}")
 add_dependencies(klopfdog-ers7-emulator openr-stick)
 
-# The paper's study: experiment, merge, teach, plot-brain (docs/study.md). The plots need
-# matplotlib; Debian's /usr/bin/python3 has it (python3-matplotlib), while a python3 found
-# first on PATH (pyenv, a venv) often does not, so take the first that imports it.
-find_program(KLOPFDOG_PATH_PYTHON3 python3)
-set(KLOPFDOG_PLOT_PYTHON "")
-foreach(candidate /usr/bin/python3 ${KLOPFDOG_PATH_PYTHON3})
-  if(NOT KLOPFDOG_PLOT_PYTHON AND EXISTS ${candidate})
-    execute_process(COMMAND ${candidate} -c "import matplotlib" RESULT_VARIABLE no_matplotlib OUTPUT_QUIET ERROR_QUIET)
-    if(no_matplotlib EQUAL 0)
-      set(KLOPFDOG_PLOT_PYTHON ${candidate})
-    endif()
-  endif()
-endforeach()
-set(KLOPFDOG_PLOT_PYTHON "${KLOPFDOG_PLOT_PYTHON}" CACHE INTERNAL "a python3 with matplotlib, for the study's plots")
-if(NOT KLOPFDOG_PLOT_PYTHON)
-  message(WARNING "no python3 with matplotlib: klopfdog experiment cannot draw plots (install python3-matplotlib)")
-endif()
-add_library(klopfdog_study_tools STATIC study/outputs.cpp)
-target_include_directories(klopfdog_study_tools PUBLIC study)
-target_link_libraries(klopfdog_study_tools PUBLIC klopfdog_study)
-target_compile_definitions(klopfdog_study_tools PRIVATE KLOPFDOG_PLOT_PYTHON="${KLOPFDOG_PLOT_PYTHON}"
-                           KLOPFDOG_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/study/plots.py")
-klopfdog_warnings(klopfdog_study_tools)
+# The paper's study's commands (docs/study.md); the study itself is study/.
 
 klopfdog_command(experiment experiment/main.cpp)
-target_link_libraries(klopfdog-experiment PRIVATE klopfdog_study_tools klopfdog_brain_config klopfdog_cli)
+target_link_libraries(klopfdog-experiment PRIVATE klopfdog_study_sim klopfdog_brain_config klopfdog_cli)
 target_compile_definitions(klopfdog-experiment PRIVATE KLOPFDOG_VERSION="${KLOPFDOG_VERSION}"
                            KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 
 klopfdog_command(merge merge/main.cpp)
-target_link_libraries(klopfdog-merge PRIVATE klopfdog_study_tools klopfdog_cli)
-
-add_library(klopfdog_experimenter STATIC study_console/experimenter.cpp)
-target_include_directories(klopfdog_experimenter PUBLIC study_console)
-target_link_libraries(klopfdog_experimenter PUBLIC klopfdog_lcmtypes klopfdog_hal klopfdog_study_table)
-klopfdog_warnings(klopfdog_experimenter)
+target_link_libraries(klopfdog-merge PRIVATE klopfdog_study klopfdog_cli)
 
 klopfdog_command(teach teach/main.cpp teach/terminal_view.cpp)
-target_link_libraries(klopfdog-teach PRIVATE klopfdog_study klopfdog_experimenter klopfdog_brain_config klopfdog_cli
+target_link_libraries(klopfdog-teach PRIVATE klopfdog_study_sim klopfdog_brain_config klopfdog_cli
                       klopfdog::opencv)
 target_compile_definitions(klopfdog-teach PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
                            KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")
@@ -89,13 +62,13 @@ target_compile_definitions(klopfdog-teach PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_S
 klopfdog_command(plot-brain plot_brain/main.cpp)
 target_link_libraries(klopfdog-plot-brain PRIVATE klopfdog_bridge klopfdog_cli)
 target_compile_definitions(klopfdog-plot-brain PRIVATE KLOPFDOG_PLOT_PYTHON="${KLOPFDOG_PLOT_PYTHON}"
-                           KLOPFDOG_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/study/plots.py")
+                           KLOPFDOG_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/study/plots.py")
 
 klopfdog_command(study-report study_report/main.cpp)
-target_link_libraries(klopfdog-study-report PRIVATE klopfdog_study_tools klopfdog_bridge klopfdog_cli)
+target_link_libraries(klopfdog-study-report PRIVATE klopfdog_study klopfdog_bridge klopfdog_cli)
 
 # The experimenter's console for a study with people and a real or emulated dog: no
 # simulator, only the bridge and the trial marks. teach --study shares its logic.
 klopfdog_command(study-console study_console/main.cpp)
-target_link_libraries(klopfdog-study-console PRIVATE klopfdog_experimenter klopfdog_bridge klopfdog_cli)
+target_link_libraries(klopfdog-study-console PRIVATE klopfdog_study klopfdog_bridge klopfdog_cli)
 target_compile_definitions(klopfdog-study-console PRIVATE KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")

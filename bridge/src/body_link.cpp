@@ -6,14 +6,20 @@ BodyLink::BodyLink(Transport& transport, const Channels& channels, Handlers hand
     : transport_(transport),
       channels_(channels),
       publisher_(transport),
-      last_brain_heartbeat_(Clock::now()),
-      commands_(&transport, channels.action_command, std::move(handlers.command), {}, "klopfdog body"),
+      last_heard_(Clock::now()),
+      commands_(
+          &transport, channels.action_command,
+          [this, obey = std::move(handlers.command)](const lcmt_action_command& c) {
+            last_heard_ = Clock::now();  // a command is the brain speaking, as much as a heartbeat
+            obey(c);
+          },
+          {}, "klopfdog body"),
       brain_heartbeats_(
           &transport, channels.brain_heartbeat,
           [this](const lcmt_heartbeat& h) {
             if (h.process != "brain") return;
             brain_heartbeat_ = h;  // fits: prepared with the same reserved capacities
-            last_brain_heartbeat_ = Clock::now();
+            last_heard_ = Clock::now();
             brain_heard_ = true;
           },
           {}, "klopfdog body"),
@@ -28,7 +34,7 @@ BodyLink::BodyLink(Transport& transport, const Channels& channels, Handlers hand
   heartbeat_.process = "body";
 }
 
-bool BodyLink::publish_frame(const hal::SensorFrame& frame, const hal::Stimuli& stimuli) noexcept {
+bool BodyLink::publish_update(const hal::SensorUpdate& frame, const hal::Stimuli& stimuli) noexcept {
   to_message(frame, stimuli, frame_);
   ++frames_published_;
   return publisher_.publish(channels_.sensor_frame, frame_);
@@ -49,6 +55,7 @@ bool BodyLink::publish_heartbeat(std::int64_t utime, std::int8_t state, std::int
   heartbeat_.messages_received = received.received;
   heartbeat_.dropped_malformed = received.malformed();
   heartbeat_.dropped_invalid = received.invalid;
+  heartbeat_.publish_failures = publisher_.failures();
   heartbeat_.text = text ? text : "";
   return publisher_.publish(channels_.body_heartbeat, heartbeat_);
 }

@@ -65,7 +65,7 @@ BrainNode::BrainNode(const core::BrainConfig& config, BrainSink& sink)
   heartbeat_.watchdog = lcmt_heartbeat::WATCHDOG_NONE;
 }
 
-void BrainNode::on_frame(const lcmt_sensor_frame& frame) noexcept {
+void BrainNode::on_update(const lcmt_sensor_frame& frame) noexcept {
   pick_inputs(frame);
   last_frame_number_ = frame.frame_number;
   last_utime_ = frame.utime;
@@ -75,7 +75,6 @@ void BrainNode::on_frame(const lcmt_sensor_frame& frame) noexcept {
   if (restarted_) {
     network_.reset_history();
     std::fill(previous_sample_.begin(), previous_sample_.end(), 0.0);
-    ++restarts_;
   }
   const int selected = network_.step(sampler_.sample());
   // The command goes first: it is what the body waits for.
@@ -153,14 +152,15 @@ void BrainNode::fill_command(const lcmt_sensor_frame& frame, int selected) noexc
   command_.action_name = actions::action_name(action);
 }
 
-const lcmt_heartbeat& BrainNode::heartbeat(const InboxCounters& counters, std::int8_t state,
-                                           const char* text) noexcept {
+const lcmt_heartbeat& BrainNode::heartbeat(const InboxCounters& counters, long long publish_failures,
+                                           std::int8_t state, const char* text) noexcept {
   heartbeat_.utime = last_utime_;
   heartbeat_.state = state;
   heartbeat_.last_frame_number = last_frame_number_;
   heartbeat_.messages_received = counters.received;
   heartbeat_.dropped_malformed = counters.malformed();
   heartbeat_.dropped_invalid = counters.invalid;
+  heartbeat_.publish_failures = publish_failures;
   heartbeat_.text = text ? text : "";  // callers pass short fixed texts, within the reserved capacity
   return heartbeat_;
 }

@@ -50,7 +50,18 @@ std::string multicast_route_problem(const std::string& url) {
          "). Add one for the loopback interface, as root: ip route add 224.0.0.0/4 dev lo";
 }
 
-Transport::Transport(const std::string& url) : url_(url) {
+struct Transport::Subscription {
+  Receiver receiver;
+  void* context;
+  lcm_subscription_t* lcm = nullptr;
+
+  static void on_message(const lcm_recv_buf_t* buffer, const char*, void* self) {
+    const auto& s = *static_cast<Subscription*>(self);
+    s.receiver(buffer->data, buffer->data_size, s.context);
+  }
+};
+
+LcmTransport::LcmTransport(const std::string& url) : url_(url) {
   if (const auto problem = multicast_route_problem(url_); !problem.empty()) throw TransportError(problem);
   lcm_ = lcm_create(url_.c_str());
   if (!lcm_) {
@@ -59,13 +70,34 @@ Transport::Transport(const std::string& url) : url_(url) {
   }
 }
 
-Transport::~Transport() {
+LcmTransport::~LcmTransport() {
   if (lcm_) lcm_destroy(lcm_);
 }
 
-int Transport::handle(int timeout_ms, int also) noexcept {
+bool LcmTransport::publish(const std::string& channel, const void* data, std::size_t size) noexcept {
+  return lcm_publish(lcm_, channel.c_str(), data, static_cast<unsigned>(size)) == 0;
+}
+
+Transport::Subscription* LcmTransport::subscribe(const std::string& channel, Receiver receiver,
+                                                 void* context) {
+  auto* subscription = new Subscription{receiver, context};
+  subscription->lcm = lcm_subscribe(lcm_, channel.c_str(), &Subscription::on_message, subscription);
+  if (!subscription->lcm) {
+    delete subscription;
+    throw TransportError("cannot subscribe to " + channel);
+  }
+  return subscription;
+}
+
+void LcmTransport::unsubscribe(Subscription* subscription) noexcept {
+  if (!subscription) return;
+  lcm_unsubscribe(lcm_, subscription->lcm);
+  delete subscription;
+}
+
+int LcmTransport::handle(int timeout_ms, int also) noexcept {
   int handled = 0;
-  const int fd = fileno();
+  const int fd = lcm_get_fileno(lcm_);
   for (int wait_ms = timeout_ms;; wait_ms = 0) {
     fd_set readable;
     FD_ZERO(&readable);

@@ -71,7 +71,7 @@ class Process {
 volatile sig_atomic_t echo_stop = 0;
 int run_echo(const std::string& url) {
   ::signal(SIGTERM, [](int) { echo_stop = 1; });
-  bridge::Transport transport(url);
+  bridge::LcmTransport transport(url);
   lcm_subscribe(
       transport.lcm(), "PING",
       [](const lcm_recv_buf_t* buffer, const char*, void* lcm) {
@@ -122,7 +122,7 @@ bool wait_for(bridge::Transport& transport, Done done) {
 
 void BM_RawLcmPingPong(benchmark::State& state) {
   Process echo({own_directory() + "/bench_bridge_roundtrip", "--echo", kRawUrl});
-  bridge::Transport transport(kRawUrl);
+  bridge::LcmTransport transport(kRawUrl);
   std::vector<std::uint8_t> payload(static_cast<std::size_t>(sensor_frame_size()), 0x42);
   std::uint32_t sent = 0, received = 0;
   lcm_subscribe(
@@ -164,7 +164,7 @@ long peak_rss_kb(pid_t pid) {
 void BM_BrainRoundTrip(benchmark::State& state) {
   Process brain({own_directory() + "/klopfdog-brain", "--config",
                  std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml", "--lcm-url", kBrainUrl});
-  bridge::Transport transport(kBrainUrl);
+  bridge::LcmTransport transport(kBrainUrl);
   bridge::Publisher publisher(transport);
   const bridge::Channels channels;
   std::int64_t answered = -1;
@@ -218,7 +218,7 @@ int soak(double seconds) {
   const std::string url = "udpm://239.255.76.67:7793?ttl=0";
   Process brain({own_directory() + "/klopfdog-brain", "--config",
                  std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml", "--lcm-url", url});
-  bridge::Transport transport(url);
+  bridge::LcmTransport transport(url);
   bridge::Publisher publisher(transport);
   const bridge::Channels channels;
   std::int64_t answered = -1;

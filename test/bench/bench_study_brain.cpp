@@ -56,7 +56,7 @@ void BM_StudyBrainSelectOverLcm(benchmark::State& state) {
   const auto sets = shipped_sets();
   const std::string url = "udpm://239.255.76.67:7751?ttl=0";
   const bridge::Channels channels;
-  bridge::Transport brain_side(url), console_side(url);
+  bridge::LcmTransport brain_side(url), console_side(url);
   bridge::Publisher brain_out(brain_side), console_out(console_side);
   NoSink sink;
   bridge::StudyBrain brain(sets, sink);

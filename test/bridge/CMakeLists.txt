@@ -60,3 +60,9 @@ add_test(NAME bridge.no_route_names_the_fix
                  $<TARGET_FILE:klopfdog-brain> ${CMAKE_SOURCE_DIR}/config/natural-training.yaml)
 set_tests_properties(bridge.no_route_names_the_fix PROPERTIES LABELS bridge
                      PASS_REGULAR_EXPRESSION "no route to the LCM multicast group.*ip route add 224.0.0.0/4 dev lo")
+
+# Body loop and brain service in one process on LCM's memq:// (no network).
+klopfdog_gtest(test_one_path
+  SOURCES test_one_path.cpp
+  LIBS klopfdog_brain_node klopfdog_brain_config
+  LABELS bridge)

@@ -148,12 +148,12 @@ class BodyWatcher {
   const bridge::Channels& channels() const { return channels_; }
 
  protected:
-  bridge::Transport& transport() { return transport_; }
+  bridge::LcmTransport& transport() { return transport_; }
   bridge::Publisher& publisher() { return publisher_; }
 
  private:
   bridge::Channels channels_;
-  bridge::Transport transport_;
+  bridge::LcmTransport transport_;
   bridge::Publisher publisher_;
   std::optional<lcmt_sensor_frame> frame_;
   bridge::Inbox<lcmt_sensor_frame> frames_;
@@ -221,7 +221,7 @@ class ScriptedBody {
   }
 
   bridge::Channels channels_;
-  bridge::Transport transport_;
+  bridge::LcmTransport transport_;
   bridge::Publisher publisher_;
   std::optional<lcmt_heartbeat> heartbeat_;
   bridge::Inbox<lcmt_heartbeat> heartbeats_;

@@ -157,7 +157,7 @@ TEST(BrainProcess, ConditionsAndKeepsItsWeightsWhenTheBodyRestarts) {
 TEST(BrainProcess, HeartbeatsWhileIdle) {
   const auto url = test::test_url(7735);
   int heartbeats = 0;
-  bridge::Transport transport(url);
+  bridge::LcmTransport transport(url);
   bridge::Inbox<lcmt_heartbeat> inbox(&transport, bridge::Channels().brain_heartbeat,
                                       [&](const lcmt_heartbeat& h) { heartbeats += h.process == "brain"; });
   auto brain = start_brain(url);
@@ -177,7 +177,7 @@ TEST(BrainProcess, HeartbeatsWhileIdle) {
 // measure of the brain's silence once the brain dies.
 TEST(BrainProcess, BodyLinkRunsInLockstepAndNoticesASilentBrain) {
   const auto url = test::test_url(7736);
-  bridge::Transport transport(url);
+  bridge::LcmTransport transport(url);
   const bridge::Channels channels;
   std::vector<lcmt_action_command> commands;
   int trainer_commands = 0;
@@ -188,7 +188,7 @@ TEST(BrainProcess, BodyLinkRunsInLockstepAndNoticesASilentBrain) {
   ASSERT_TRUE(link.wait_for_ack(std::chrono::milliseconds(0)) == false);
   while (!link.brain_heard()) link.handle(10);
 
-  hal::SensorFrame frame;
+  hal::SensorUpdate frame;
   frame.sample_count = 4;
   for (int n = 0; n < 300; ++n) {
     frame.utime = n * 32000;
@@ -196,7 +196,7 @@ TEST(BrainProcess, BodyLinkRunsInLockstepAndNoticesASilentBrain) {
     hal::Stimuli stimuli{};
     stimuli[static_cast<int>(hal::Stimulus::kBackFront)] = n % 90 < 36 ? 1.0 : 0.0;
     stimuli[static_cast<int>(hal::Stimulus::kChin)] = n % 90 >= 6 && n % 90 < 38 ? 1.0 : 0.0;
-    ASSERT_TRUE(link.publish_frame(frame, stimuli));
+    ASSERT_TRUE(link.publish_update(frame, stimuli));
     ASSERT_TRUE(link.wait_for_ack(2s)) << "no ack for frame " << frame.frame_number;
     if (n % 3 == 0) {  // a step frame: its command came before its ack
       ASSERT_FALSE(commands.empty());
@@ -292,7 +292,7 @@ TEST(BrainProcess, ReplayOfARecordedSessionIsExact) {
   Child logger({"/usr/bin/lcm-logger", "--lcm-url=" + url, "-f", log});
   ASSERT_TRUE(logger.started());
   // The logger is listening once something we publish shows up in its file (it flushes every 100 ms).
-  bridge::Transport probe_transport(url);
+  bridge::LcmTransport probe_transport(url);
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (!(std::filesystem::exists(log) && std::filesystem::file_size(log) > 0)) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "lcm-logger records nothing";

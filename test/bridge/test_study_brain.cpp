@@ -43,7 +43,7 @@ class StudyBrainTest : public ::testing::Test {
     hal::Stimuli stimuli{};
     for (const char* name : held) stimuli[static_cast<std::size_t>(test::stimulus(name))] = 1.0;
     for (double t = 0; t < seconds; t += 0.032) {
-      brain_.on_frame(test::make_frame(utime_, frame_, stimuli));
+      brain_.on_update(test::make_frame(utime_, frame_, stimuli));
       utime_ += 32000;
       frame_ += 4;
     }

@@ -1,20 +1,20 @@
 # The paper's task, its judge, virtual subjects and the study commands, on the real simulator.
 klopfdog_gtest(test_study
   SOURCES test_judge.cpp test_training.cpp
-  LIBS klopfdog_study klopfdog_brain_config
+  LIBS klopfdog_study_sim klopfdog_brain_config
   LABELS study)
 
 # Tens of seconds of simulated subjects (about 45 s). The simulator's time goes to ODE
 # and Mesa, which are optimised even in the asan build, so it runs there too.
 klopfdog_gtest(test_study_long
   SOURCES test_finding_us.cpp
-  LIBS klopfdog_study klopfdog_brain_config
+  LIBS klopfdog_study_sim klopfdog_brain_config
   LABELS study)
 
 # The experimenter's logic (study-console, teach --study) with a recording stand-in.
 klopfdog_gtest(test_experimenter
   SOURCES test_experimenter.cpp
-  LIBS klopfdog_experimenter
+  LIBS klopfdog_study
   LABELS study)
 
 # The commands end to end: CSV, plots and report agree with the trials; the same seed

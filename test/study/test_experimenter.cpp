@@ -6,15 +6,15 @@
 
 #include <vector>
 
-#include "experimenter.hpp"
 #include "klopfdog/robot/actions.hpp"
+#include "klopfdog/study/experimenter.hpp"
 
 namespace klopfdog {
 namespace {
 
-using Clock = tools::Experimenter::Clock;
+using Clock = study::Experimenter::Clock;
 
-class Recorder final : public tools::ExperimenterOutput {
+class Recorder final : public study::ExperimenterOutput {
  public:
   void select(const lcmt_brain_select& request) override { requests.push_back(request); }
   void mark(std::int64_t utime, const std::string& note) override { marks.push_back({utime, note}); }
@@ -59,7 +59,7 @@ class ExperimenterTest : public ::testing::Test {
 
   Recorder out_;
   Clock::time_point now_ = Clock::now();
-  tools::Experimenter experimenter_;
+  study::Experimenter experimenter_;
 };
 
 TEST_F(ExperimenterTest, ATrialStartsWhenTheBrainConfirmsAndEndsOnTheBehaviourOnceArmed) {
@@ -79,10 +79,10 @@ TEST_F(ExperimenterTest, ATrialStartsWhenTheBrainConfirmsAndEndsOnTheBehaviourOn
             "event=start;subject=4;phase=finding_us;set=natural;action=sit;us=back;config=natural.yaml;"
             "version=9.9.9");
 
-  experimenter_.on_frame(frame_at(2'032'000, actions::kSit));  // still sitting from before: not found yet
+  experimenter_.on_update(frame_at(2'032'000, actions::kSit));  // still sitting from before: not found yet
   EXPECT_TRUE(experimenter_.trial_running());
-  experimenter_.on_frame(frame_at(2'064'000, actions::kNone));
-  experimenter_.on_frame(frame_at(3'200'000, actions::kSit));
+  experimenter_.on_update(frame_at(2'064'000, actions::kNone));
+  experimenter_.on_update(frame_at(3'200'000, actions::kSit));
   EXPECT_FALSE(experimenter_.trial_running());
   ASSERT_EQ(out_.marks.size(), 2u);
   EXPECT_EQ(out_.marks[1].utime, 3'200'000);
@@ -111,7 +111,7 @@ TEST_F(ExperimenterTest, ARefusalAStaleAnswerOrNoFrameYetStartNothing) {
 TEST_F(ExperimenterTest, ASilentBrainIsNamedAfterTheTimeout) {
   experimenter_.tick(now_ + std::chrono::milliseconds(1500));
   EXPECT_TRUE(out_.said.empty());
-  experimenter_.tick(now_ + tools::Experimenter::kAnswerTimeout);
+  experimenter_.tick(now_ + study::Experimenter::kAnswerTimeout);
   ASSERT_FALSE(out_.said.empty());
   EXPECT_NE(out_.said.back().find("no study brain answered request 0"), std::string::npos);
 }
@@ -120,7 +120,7 @@ TEST_F(ExperimenterTest, ANewRequestEndsARunningTrialAsFailedAndTheExperimenterC
   confirm_last(1'000'000);
   experimenter_.key('T', now_);
   confirm_last(2'000'000);
-  experimenter_.on_frame(frame_at(9'000'000, actions::kNone));
+  experimenter_.on_update(frame_at(9'000'000, actions::kNone));
   experimenter_.key('U', now_);  // another set while training runs
   ASSERT_EQ(out_.marks.size(), 2u);
   EXPECT_EQ(out_.marks[1].note, "event=end;success=0");

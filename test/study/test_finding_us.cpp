@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "klopfdog/study/bridge_arena.hpp"
 #include "klopfdog/study/study.hpp"
 
 namespace klopfdog::study {
@@ -18,6 +19,7 @@ TEST(FindingUs, DefaultSubjectsFindTheNaturalUsFasterForAllThreeActions) {
   config.subjects = 4;
   config.training = false;
   config.config_dir = KLOPFDOG_CONFIG_DIR;
+  config.arena = simulated_dog();
   std::vector<int> subjects(static_cast<std::size_t>(config.subjects));
   for (int i = 0; i < config.subjects; ++i) subjects[static_cast<std::size_t>(i)] = i;
   const auto rows = run_subjects(config, subjects, 2, {});

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "klopfdog/core/config_file.hpp"
+#include "klopfdog/study/bridge_arena.hpp"
 #include "klopfdog/study/phases.hpp"
 #include "klopfdog/study/sim_arena.hpp"
 #include "klopfdog/study/study.hpp"
@@ -27,9 +28,9 @@ TEST(Training, NaturalTrainingVariantConditionsAllThreeButtonsAndPassesTheTaskWi
                                   << result.slips << ", task attempts " << result.task_attempts;
   const char* buttons[] = {"back_front", "back_middle", "back_rear"};
   for (std::size_t i = 0; i < 3; ++i) {
-    const int neuron = config.neuron_index(actions::action_name(kTaskActions[i]));
+    const int neuron = config.neuron_index(actions::action_name(actions::kBrainActions[i]));
     const int button = config.input_index(buttons[i]);
-    EXPECT_GT(arena.network().net_weight(neuron, button), config.threshold) << buttons[i];
+    EXPECT_GT(arena.net_weight(neuron, button), config.threshold) << buttons[i];
     EXPECT_GE(result.pairings[i], 1);
   }
   EXPECT_GE(result.verdict.forward_m, 0.3);
@@ -57,6 +58,7 @@ TEST(Training, TheSameSeedGivesIdenticalRows) {
   config.sets = SetChoice::kNatural;
   config.finding = false;
   config.config_dir = KLOPFDOG_CONFIG_DIR;
+  config.arena = simulated_dog();
   const auto first = run_subject(config, 0);
   const auto second = run_subject(config, 0);
   ASSERT_EQ(first.size(), 1u);

@@ -37,7 +37,7 @@ TEST(BallDetection, FindsTheBallWithinThreePixelsOfItsProjection) {
         klopfdog::test::in_front_of_level_camera(scene, where.distance, where.right_deg, where.up_deg);
     const auto expected = klopfdog::sim::project_to_image(scene, scene.ball.centre);
     ASSERT_TRUE(expected);
-    const hal::BallSighting ball = render_and_detect(scene);
+    const BallSighting ball = render_and_detect(scene);
     SCOPED_TRACE(testing::Message() << "ball at " << where.distance << " m, " << where.right_deg
                                     << " deg right, " << where.up_deg << " deg up, projected to "
                                     << *expected);

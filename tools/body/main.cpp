@@ -12,11 +12,12 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "cli.hpp"
 #include "ers7_backend.hpp"
-#include "klopfdog/bridge/body_link.hpp"
+#include "klopfdog/bridge/body_loop.hpp"
 #include "klopfdog/bridge/convert.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/robot/stimuli.hpp"
@@ -25,7 +26,6 @@
 namespace {
 
 using namespace klopfdog;
-using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: klopfdog body --backend sim [--pace fast|lockstep|wall] [--seconds S] [--dog NAME] [--lcm-url "
@@ -33,21 +33,17 @@ constexpr const char* kUsage =
     "                     [--calibration FILE] [--seed N] [--lie] [--no-camera]\n"
     "\n"
     "  --pace       fast: run ahead of the wall clock without waiting for the brain;\n"
-    "               lockstep: each frame waits for the brain's ack (default); wall: 32 ms a frame\n"
+    "               lockstep: each sensor update waits for the brain's ack (default); wall: one\n"
+    "               update per 32 ms of wall-clock time\n"
     "  --seconds S  stop after S seconds of simulated time (default: run until interrupted)\n"
     "  --lie        the dog starts lying down\n";
 std::string usage() { return std::string(kUsage) + body::kErs7Usage; }
 
-constexpr auto kHeartbeatEvery = std::chrono::milliseconds(100);
-constexpr auto kLockstepWait = std::chrono::milliseconds(100);
-
 volatile std::sig_atomic_t stop_requested = 0;
 void request_stop(int) { stop_requested = 1; }
 
-enum class Pace { kFast, kLockstep, kWall };
-
 struct Options {
-  Pace pace = Pace::kLockstep;
+  bridge::Pace pace = bridge::Pace::kLockstep;
   double seconds = 0.0;
   std::string dog, lcm_url, calibration;
   hal::Calibration calibration_values;  // read from `calibration` while parsing: a bad file is bad input
@@ -58,11 +54,11 @@ struct Options {
   ers7_link::Ers7BodyConfig robot;
 };
 
-Pace parse_pace(const std::string& text) {
-  if (text == "fast") return Pace::kFast;
-  if (text == "lockstep") return Pace::kLockstep;
-  if (text == "wall") return Pace::kWall;
-  throw cli::UsageError("--pace must be fast, lockstep or wall, not '" + text + "'");
+bridge::Pace parse_pace(const std::string& text) {
+  bridge::Pace pace = bridge::Pace::kLockstep;
+  if (!bridge::parse_pace(text, &pace))
+    throw cli::UsageError("--pace must be fast, lockstep or wall, not '" + text + "'");
+  return pace;
 }
 
 Options parse(cli::Arguments& args) {
@@ -95,8 +91,8 @@ void obey_trainer(sim::Trainer& hands, const lcmt_trainer_command& command) {
   switch (command.kind) {
     case lcmt_trainer_command::KIND_PRESS:
     case lcmt_trainer_command::KIND_RELEASE: {
-      sim::TouchSensor sensor;
-      if (!sim::parse_touch_sensor(command.sensor, &sensor)) break;  // validation lets only these through
+      hal::TouchSensor sensor;
+      if (!hal::parse_touch_sensor(command.sensor, &sensor)) break;  // validation lets only these through
       command.kind == lcmt_trainer_command::KIND_PRESS ? hands.press(sensor) : hands.release(sensor);
       break;
     }
@@ -109,145 +105,50 @@ void obey_trainer(sim::Trainer& hands, const lcmt_trainer_command& command) {
   }
 }
 
-std::int8_t heartbeat_state(hal::Health health) {
-  switch (health) {
-    case hal::Health::kRunning: return lcmt_heartbeat::STATE_RUNNING;
-    case hal::Health::kStopped: return lcmt_heartbeat::STATE_STOPPED;
-    case hal::Health::kFault: return lcmt_heartbeat::STATE_FAULT;
-    case hal::Health::kShutDown: return lcmt_heartbeat::STATE_SHUTTING_DOWN;
-    default: return lcmt_heartbeat::STATE_STARTING;
-  }
-}
-
-// What differs between the simulated and the real dog.
+// What differs between the simulated and the real dog: its clock for --seconds and the loop's hooks.
 struct Backend {
   hal::Body& body;
-  std::function<void(const lcmt_trainer_command&)> trainer;
-  std::function<double()> time_s;     // the body's clock, for --seconds
-  body::Ers7Backend* ers7 = nullptr;  // the real dog: paced by its frames, with link health
+  std::function<double()> time_s;
+  bridge::BodyLoop::Hooks hooks;
+  bridge::Pace pace;
 };
 
-class BodyProcess {
- public:
-  BodyProcess(const Options& options, const Backend& backend, bridge::Transport& transport)
-      : options_(options),
-        backend_(backend),
-        body_(backend.body),
-        channels_(options.dog),
-        deriver_(calibration(options)),
-        link_(transport, channels_,
-              {[this](const lcmt_action_command& c) { on_command(c); },
-               [this](const lcmt_trainer_command& c) { backend_.trainer(c); }}) {}
-
-  static hal::Calibration calibration(const Options& options) { return options.calibration_values; }
-
-  int run() {
-    const auto start = Clock::now();
-    next_heartbeat_ = start;
-    const double end_s = options_.seconds > 0 ? backend_.time_s() + options_.seconds : 0.0;
-    for (long long n = 1; !stop_requested; ++n) {
-      if (end_s > 0 && backend_.time_s() >= end_s - 1e-9) break;
-      step_once();
-      pace(start, n);
-    }
-    publish_heartbeat("shutting down", lcmt_heartbeat::STATE_SHUTTING_DOWN);
-    return body_.health() == hal::Health::kFault ? cli::kExitFailure : cli::kExitOk;
+int run_loop(const Options& options, Backend& backend, bridge::Transport& transport) {
+  const bridge::Channels channels(options.dog);
+  bridge::BodyLoop loop(backend.body, transport, channels, options.calibration_values, backend.pace,
+                        backend.hooks);
+  const auto start = std::chrono::steady_clock::now();
+  const double end_s = options.seconds > 0 ? backend.time_s() + options.seconds : 0.0;
+  for (long long n = 1; !stop_requested; ++n) {
+    if (end_s > 0 && backend.time_s() >= end_s - 1e-9) break;
+    loop.step();
+    loop.pace(start, n, &stop_requested);
   }
-
- private:
-  void on_command(const lcmt_action_command& command) {
-    if (!watchdog_tripped_) body_.command(bridge::action_of(command));
-  }
-
-  void step_once() {
-    watch_the_brain();
-    if (backend_.ers7) backend_.ers7->publish_link_health(frame_.utime);
-    if (!body_.read_frame(frame_)) {  // the real dog's link is down: the brain just waits
-      if (Clock::now() >= next_heartbeat_) publish_heartbeat(watchdog_tripped_ ? "brain silent" : "");
-      return;
-    }
-    const hal::Stimuli& stimuli = deriver_.derive(frame_);
-    link_.publish_frame(frame_, stimuli);
-    actions::ActionEvent event;
-    while (body_.poll_event(event)) link_.publish_event(event, frame_.utime);
-    if (Clock::now() >= next_heartbeat_) publish_heartbeat(watchdog_tripped_ ? "brain silent" : "");
-  }
-
-  // 500 ms of wall-clock silence from the brain stops the dog, in every pacing mode.
-  void watch_the_brain() {
-    const bool silent = link_.brain_silent();
-    if (silent && !watchdog_tripped_) {
-      watchdog_tripped_ = true;
-      body_.command(actions::kStop);
-      publish_heartbeat("brain silent for 500 ms: the dog is stopped");
-    } else if (!silent && watchdog_tripped_) {
-      watchdog_tripped_ = false;
-      publish_heartbeat("brain heard again");
-    }
-  }
-
-  void pace(Clock::time_point start, long long frames) {
-    if (backend_.ers7) {  // the dog's own 32 ms clock paces it
-      // One wait for both: the brain's messages and the dog's next frame, whichever comes
-      // first (polling for the frame would add up to a poll's period to every round trip).
-      ers7_link::Ers7Body& dog = backend_.ers7->body();
-      const auto deadline = Clock::now() + std::chrono::milliseconds(40);
-      for (auto now = Clock::now(); !stop_requested && !dog.frame_waiting() && now < deadline;
-           now = Clock::now()) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count() + 1;
-        link_.handle(static_cast<int>(left), dog.frame_fd());
-      }
-      return;
-    }
-    switch (options_.pace) {
-      case Pace::kFast: link_.handle(0); break;
-      case Pace::kLockstep:
-        // A silent brain must not freeze the body: keep simulating (at about the
-        // wall clock) so that the watchdog can act and a restarted brain can join.
-        if (!link_.wait_for_ack(kLockstepWait)) wait_until(start + frames * std::chrono::milliseconds(32));
-        break;
-      case Pace::kWall: wait_until(start + frames * std::chrono::milliseconds(ers7::kSensorUpdateMs)); break;
-    }
-  }
-
-  void wait_until(Clock::time_point deadline) {
-    for (auto now = Clock::now(); now < deadline && !stop_requested; now = Clock::now()) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count();
-      link_.handle(static_cast<int>(std::max<long long>(left, 0)));
-    }
-  }
-
-  void publish_heartbeat(const char* text, std::int8_t state = -1) {
-    const std::int8_t watchdog =
-        watchdog_tripped_ ? lcmt_heartbeat::WATCHDOG_TRIPPED : lcmt_heartbeat::WATCHDOG_OK;
-    link_.publish_heartbeat(frame_.utime, state >= 0 ? state : heartbeat_state(body_.health()), watchdog,
-                            text);
-    next_heartbeat_ = Clock::now() + kHeartbeatEvery;
-  }
-
-  const Options& options_;
-  Backend backend_;
-  hal::Body& body_;
-  bridge::Channels channels_;
-  hal::StimulusDeriver deriver_;
-  bridge::BodyLink link_;
-  hal::SensorFrame frame_;
-  bool watchdog_tripped_ = false;
-  Clock::time_point next_heartbeat_;
-};
+  loop.publish_heartbeat("shutting down", lcmt_heartbeat::STATE_SHUTTING_DOWN);
+  return backend.body.health() == hal::Health::kFault ? cli::kExitFailure : cli::kExitOk;
+}
 
 // Builds the body the options name, runs it until stopped and shuts it down.
 int run_body(const Options& options) {
-  bridge::Transport transport(bridge::resolve_lcm_url(options.lcm_url));
+  bridge::LcmTransport transport(bridge::resolve_lcm_url(options.lcm_url));
   std::unique_ptr<sim::SimBody> sim_body;
   std::unique_ptr<body::Ers7Backend> ers7;
   std::unique_ptr<Backend> backend;
   if (options.ers7) {
     ers7 = std::make_unique<body::Ers7Backend>(options.robot, transport, options.dog);
-    const auto started = Clock::now();
+    auto& dog = ers7->body();
+    const auto started = std::chrono::steady_clock::now();
+    bridge::BodyLoop::Hooks hooks;
+    hooks.trainer = [&](const lcmt_trainer_command& c) { ers7->annotate(c); };
+    hooks.before_step = [&](std::int64_t utime) { ers7->publish_link_health(utime); };
+    hooks.update_waiting = [&dog] { return dog.frame_waiting(); };
+    hooks.update_fd = dog.frame_fd();
     backend.reset(new Backend{
-        ers7->body(), [&](const lcmt_trainer_command& c) { ers7->annotate(c); },
-        [started] { return std::chrono::duration<double>(Clock::now() - started).count(); }, ers7.get()});
+        dog,
+        [started] {
+          return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        },
+        hooks, bridge::Pace::kRobot});  // the dog's own 32 ms clock paces it
   } else {
     sim::SimBodyConfig config;
     config.world.seed = options.seed;
@@ -256,17 +157,21 @@ int run_body(const Options& options) {
     if (options.lie) config.initial_motion = motion::kLie;
     sim_body = std::make_unique<sim::SimBody>(config);
     sim::SimBody& sim = *sim_body;
-    backend.reset(new Backend{sim, [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); },
-                              [&sim] { return sim.ground_truth().time_s; }});
+    bridge::BodyLoop::Hooks hooks;
+    hooks.trainer = [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); };
+    backend.reset(new Backend{sim, [&sim] { return sim.ground_truth().time_s; }, hooks, options.pace});
   }
   hal::Body& body = backend->body;
-  body.configure();
-  body.start();
-  BodyProcess process(options, *backend, transport);
+  // Whatever the job throws is a failure at run time: the reason on stderr, exit 1.
+  for (auto transition : {&hal::Body::configure, &hal::Body::start}) {
+    if (const hal::Result result = (body.*transition)(); !result.ok())
+      throw std::runtime_error("the body did not start: " + result.reason);
+  }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const int code = process.run();
-  body.shutdown();
+  const int code = run_loop(options, *backend, transport);
+  if (const hal::Result result = body.shutdown(); !result.ok())
+    throw std::runtime_error("the body did not shut down: " + result.reason);
   return code;
 }
 

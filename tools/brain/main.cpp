@@ -14,9 +14,8 @@
 #include <string>
 
 #include "cli.hpp"
-#include "klopfdog/bridge/brain_node.hpp"
 #include "klopfdog/bridge/brain_replay.hpp"
-#include "klopfdog/bridge/study_brain.hpp"
+#include "klopfdog/bridge/brain_service.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/core/weights_file.hpp"
 #include "klopfdog/robot/stimuli.hpp"
@@ -43,8 +42,6 @@ constexpr const char* kUsage =
     "  --check          with --replay: compare the brain states and action commands with those in the log,\n"
     "                   bit for bit (a log without sensor frames or brain states fails)\n";
 
-constexpr auto kIdleHeartbeat = std::chrono::milliseconds(100);
-
 volatile std::sig_atomic_t stop_requested = 0;
 void request_stop(int) { stop_requested = 1; }
 
@@ -62,7 +59,10 @@ struct Options {
 std::vector<std::string> to_strings(auto names) { return {names.begin(), names.end()}; }
 
 void check_for_body(const core::BrainConfig& config, const std::string& path) {
-  core::check_names_for_body(config, path, to_strings(hal::kBrainActions), to_strings(hal::kStimulusNames));
+  std::vector<std::string> brain_actions;
+  for (const actions::Action action : actions::kBrainActions)
+    brain_actions.push_back(actions::action_name(action));
+  core::check_names_for_body(config, path, brain_actions, to_strings(hal::kStimulusNames));
 }
 
 core::BrainConfig load_config_for_body(const std::string& path) {
@@ -81,33 +81,14 @@ core::StudySets load_study_sets_for_body(const std::string& path) {
   return sets;
 }
 
-// The brain the frames go to: one configuration, or a study brain whose set the
-// experimenter swaps on BRAIN_SELECT.
-class LiveBrain {
- public:
-  LiveBrain(const core::BrainConfig* config, const core::StudySets* sets, bridge::BrainSink& sink) {
-    if (sets)
-      study_.emplace(*sets, sink);
-    else
-      single_.emplace(*config, sink);
-  }
-  void on_frame(const lcmt_sensor_frame& frame) noexcept {
-    study_ ? study_->on_frame(frame) : single_->on_frame(frame);
-  }
-  bridge::BrainNode& active() noexcept { return study_ ? study_->active() : *single_; }
-  bridge::StudyBrain* study() noexcept { return study_ ? &*study_ : nullptr; }
-
- private:
-  std::optional<bridge::BrainNode> single_;
-  std::optional<bridge::StudyBrain> study_;
-};
-
 // Saves the weights every `every_s` seconds of message time. A timeline that
 // restarts (utime backwards) restarts the interval too.
 class WeightsSaver {
  public:
-  WeightsSaver(const core::BrainConfig& config, std::string path, double every_s)
-      : config_(config), path_(std::move(path)), every_us_(static_cast<std::int64_t>(every_s * 1e6)) {}
+  WeightsSaver(core::BrainConfig config, std::string path, double every_s)
+      : config_(std::move(config)),
+        path_(std::move(path)),
+        every_us_(static_cast<std::int64_t>(every_s * 1e6)) {}
 
   void on_time(const core::Network& network, std::int64_t utime, bool restarted) {
     if (path_.empty() || every_us_ <= 0) return;
@@ -119,6 +100,7 @@ class WeightsSaver {
       last_us_ = utime;
     }
   }
+  const std::string& path() const { return path_; }
   bool save(const core::Network& network) {
     if (path_.empty()) return true;
     try {
@@ -131,7 +113,7 @@ class WeightsSaver {
   }
 
  private:
-  const core::BrainConfig& config_;
+  core::BrainConfig config_;
   std::string path_;
   std::int64_t every_us_;
   std::int64_t last_us_ = 0;
@@ -163,76 +145,58 @@ int replay(const Options& options, const core::BrainConfig* config, const core::
   return cli::kExitOk;
 }
 
+// Live on the channels until SIGINT/SIGTERM or an LCM failure.
+int serve(bridge::BrainService& service, WeightsSaver& saver) {
+  const auto& brain = service.runner().active();
+  std::fprintf(stderr, "klopfdog brain: listening on %s (%s), %d inputs, %d actions%s\n",
+               service.transport().url().c_str(), "SENSOR_FRAME", brain.network().inputs(),
+               brain.network().neurons(),
+               service.runner().is_study_brain() ? ", study sets on BRAIN_SELECT" : "");
+  service.heartbeat(lcmt_heartbeat::STATE_STARTING);
+  while (!stop_requested) {
+    if (!service.handle(static_cast<int>(bridge::kIdleHeartbeat.count()))) {
+      std::fprintf(stderr, "klopfdog brain: LCM failed on %s\n", service.transport().url().c_str());
+      service.heartbeat(lcmt_heartbeat::STATE_FAULT);
+      saver.save(service.runner().active().network());
+      return cli::kExitFailure;
+    }
+  }
+  service.heartbeat(lcmt_heartbeat::STATE_SHUTTING_DOWN);
+  const bool saved = saver.save(service.runner().active().network());
+  std::fprintf(stderr, "klopfdog brain: stopped after %lld steps%s\n", service.runner().active().steps(),
+               saver.path().empty() ? ""
+               : saved              ? ", weights saved"
+                                    : ", weights NOT saved");
+  return saved ? cli::kExitOk : cli::kExitFailure;
+}
+
+void report_select(const lcmt_brain_select& request, const lcmt_brain_installed& answer) {
+  std::fprintf(stderr, "klopfdog brain: request %lld: %s %s %s%s%s\n",
+               static_cast<long long>(request.request),
+               answer.accepted ? "installed" : "refused, runs on with", answer.set.c_str(),
+               answer.action.empty() ? "training" : answer.action.c_str(), answer.accepted ? "" : ": ",
+               answer.reason.c_str());
+}
+
 int run_live(const Options& options, const core::BrainConfig* config, const core::StudySets* sets,
              bool start_from_weights) {
   const bridge::Channels channels(options.dog);
-  bridge::Transport transport(bridge::resolve_lcm_url(options.lcm_url));
-  bridge::Publisher publisher(transport);
-  bridge::LcmBrainSink sink(publisher, channels);
-  LiveBrain live(config, sets, sink);
-  auto& brain = live.active();  // a study brain has no weights file, so `brain` is only the first
-  if (start_from_weights) core::load_weights(brain.network(), *config, options.weights_path);
-  WeightsSaver saver(brain.config(), options.weights_path, options.save_every_s);
-
-  const char* problem = "";
-  auto last_heartbeat = std::chrono::steady_clock::now();
-  std::optional<bridge::Inbox<lcmt_sensor_frame>> frames;
-  std::optional<bridge::Inbox<lcmt_brain_select>> selects;
-  const auto send_heartbeat = [&](std::int8_t state) {
-    auto counters = frames->counters();  // the heartbeat counts what arrived on every channel heard
-    if (selects) counters += selects->counters();
-    publisher.publish(channels.brain_heartbeat, live.active().heartbeat(counters, state, problem));
-    last_heartbeat = std::chrono::steady_clock::now();
+  bridge::LcmTransport transport(bridge::resolve_lcm_url(options.lcm_url));
+  // A study brain has no weights file (parse() refuses --weights with --study-sets).
+  WeightsSaver saver(config ? *config : core::BrainConfig{}, options.weights_path, options.save_every_s);
+  bridge::BrainService::Hooks hooks;
+  hooks.updated = [&saver](const bridge::BrainNode& brain, const lcmt_sensor_frame& update) {
+    saver.on_time(brain.network(), update.utime, brain.last_frame_restarted());
   };
-  frames.emplace(
-      &transport, channels.sensor_frame,
-      [&](const lcmt_sensor_frame& frame) {
-        live.on_frame(frame);
-        send_heartbeat(lcmt_heartbeat::STATE_RUNNING);  // the ack, after the step's messages
-        saver.on_time(brain.network(), frame.utime, brain.last_frame_restarted());
-      },
-      [&](const char* why) {
-        problem = why;
-        send_heartbeat(lcmt_heartbeat::STATE_RUNNING);
-      },
-      "klopfdog brain");
-
-  if (auto* study = live.study()) {
-    selects.emplace(
-        &transport, channels.brain_select,
-        [&, study](const lcmt_brain_select& request) {
-          const auto& answer = study->select(request);
-          publisher.publish(channels.brain_installed, answer);
-          std::fprintf(stderr, "klopfdog brain: request %lld: %s %s %s%s%s\n",
-                       static_cast<long long>(request.request),
-                       answer.accepted ? "installed" : "refused, runs on with", answer.set.c_str(),
-                       answer.action.empty() ? "training" : answer.action.c_str(),
-                       answer.accepted ? "" : ": ", answer.reason.c_str());
-        },
-        [&](const char* why) { problem = why; }, "klopfdog brain");
-    publisher.publish(channels.brain_installed, study->announcement());
-  }
-  std::fprintf(stderr, "klopfdog brain: listening on %s (%s), %d inputs, %d actions%s\n",
-               transport.url().c_str(), channels.sensor_frame.c_str(), brain.network().inputs(),
-               brain.network().neurons(), sets ? ", study sets on BRAIN_SELECT" : "");
-  send_heartbeat(lcmt_heartbeat::STATE_STARTING);
-  while (!stop_requested) {
-    if (transport.handle(static_cast<int>(kIdleHeartbeat.count())) < 0) {
-      std::fprintf(stderr, "klopfdog brain: LCM failed on %s\n", transport.url().c_str());
-      send_heartbeat(lcmt_heartbeat::STATE_FAULT);
-      saver.save(brain.network());
-      return cli::kExitFailure;
-    }
-    if (std::chrono::steady_clock::now() - last_heartbeat >= kIdleHeartbeat)
-      send_heartbeat(lcmt_heartbeat::STATE_RUNNING);
-  }
-  send_heartbeat(lcmt_heartbeat::STATE_SHUTTING_DOWN);
-  const bool saved = saver.save(brain.network());
-  std::fprintf(stderr, "klopfdog brain: stopped after %lld steps%s\n", live.active().steps(),
-               options.weights_path.empty() ? ""
-               : saved                      ? ", weights saved"
-                                            : ", weights NOT saved");
-  return saved ? cli::kExitOk : cli::kExitFailure;
+  hooks.selected = report_select;
+  std::optional<bridge::BrainService> service;
+  if (sets)
+    service.emplace(transport, channels, *sets, hooks);
+  else
+    service.emplace(transport, channels, *config, hooks);
+  if (start_from_weights)
+    core::load_weights(service->runner().active().network(), *config, options.weights_path);
+  return serve(*service, saver);
 }
 
 Options parse(cli::Arguments& args) {

@@ -9,9 +9,10 @@
 
 #include "cli.hpp"
 #include "klopfdog/core/config_file.hpp"
+#include "klopfdog/study/bridge_arena.hpp"
+#include "klopfdog/study/outputs.hpp"
 #include "klopfdog/study/report.hpp"
 #include "klopfdog/study/study.hpp"
-#include "outputs.hpp"
 
 namespace {
 
@@ -72,8 +73,8 @@ study::StudyConfig read_config(cli::Arguments& args) {
   config.config_dir = args.option("config-dir", KLOPFDOG_CONFIG_DIR);
   config.trace_dir = args.option("traces", "");
   config.lcm_log_dir = args.option("lcm-logs", "");
-  if (args.flag("over-lcm")) config.brain_program = own_directory() + "/klopfdog-brain";
-  config.lcm_url = args.option("lcm-url", "");
+  const auto brain_program = args.flag("over-lcm") ? own_directory() + "/klopfdog-brain" : std::string();
+  config.arena = study::simulated_dog(brain_program, args.option("lcm-url", ""));
   config.version = KLOPFDOG_VERSION;
   for (auto param = args.option("param", ""); !param.empty(); param = args.option("param", "")) {
     const auto equals = param.find('=');
@@ -90,18 +91,18 @@ study::StudyConfig read_config(cli::Arguments& args) {
 // Runs the subjects of one shard (or all) and writes the CSV, or the whole report.
 int run_experiment(const study::StudyConfig& config, const std::vector<int>& subjects, int jobs,
                    const std::string& out, const std::string& shard_text) {
-  tools::ProgressBar bar("klopfdog experiment: subjects");
+  study::ProgressBar bar("klopfdog experiment: subjects");
   const auto rows =
       study::run_subjects(config, subjects, jobs, [&](int done, int total) { bar.update(done, total); });
   bar.finish();
   if (!shard_text.empty()) {
     std::filesystem::create_directories(out);
-    tools::write_csv(rows, out + "/trials.csv");
+    study::write_csv(rows, out + "/trials.csv");
     std::printf("klopfdog experiment: shard %s: %zu subjects, %zu trials in %s/trials.csv\n",
                 shard_text.c_str(), subjects.size(), rows.size(), out.c_str());
     return cli::kExitOk;
   }
-  const auto paths = tools::write_outputs(rows, out);
+  const auto paths = study::write_outputs(rows, out);
   const auto summary = study::summarise(rows);
   std::printf("klopfdog experiment: %d subjects, %zu trials; report %s\n", summary.subjects, rows.size(),
               paths.report.c_str());

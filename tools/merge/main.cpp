@@ -5,8 +5,8 @@
 #include <string>
 
 #include "cli.hpp"
+#include "klopfdog/study/outputs.hpp"
 #include "klopfdog/study/report.hpp"
-#include "outputs.hpp"
 
 namespace {
 
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     std::set<int> seen;
     for (const auto& path : inputs) {
       std::set<int> here;
-      for (auto& row : tools::read_csv(path)) {
+      for (auto& row : study::read_csv(path)) {
         if (seen.count(row.subject))
           throw cli::UsageError(path + ": subject " + std::to_string(row.subject) + " is in two shards");
         if (!rows.empty() && row.study_seed != rows.front().study_seed)
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     }
     study::sort_rows(rows);
     return [rows, out, shards = inputs.size(), subjects = seen.size()] {
-      const auto paths = tools::write_outputs(rows, out);
+      const auto paths = study::write_outputs(rows, out);
       std::printf("klopfdog merge: %zu shards, %zu subjects, %zu trials; report %s\n", shards, subjects,
                   rows.size(), paths.report.c_str());
       return paths.plotted ? cli::kExitOk : cli::kExitFailure;

@@ -150,7 +150,7 @@ int trace_from_log(const std::string& log_path, const std::string& dog, const st
 // Listens to a running body and brain for `seconds` of wall-clock time.
 int trace_live(double seconds, const std::string& dog, const std::string& url,
                const std::string& trace_path) {
-  bridge::Transport transport(bridge::resolve_lcm_url(url));
+  bridge::LcmTransport transport(bridge::resolve_lcm_url(url));
   const bridge::Channels channels(dog);
   TraceWriter trace(trace_path, std::nullopt);
   bridge::Inbox<lcmt_sensor_frame> frames(&transport, channels.sensor_frame,

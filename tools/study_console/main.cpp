@@ -14,11 +14,11 @@
 #include <string>
 
 #include "cli.hpp"
-#include "experimenter.hpp"
 #include "klopfdog/bridge/channels.hpp"
 #include "klopfdog/bridge/inbox.hpp"
 #include "klopfdog/bridge/publisher.hpp"
 #include "klopfdog/lcmt_trainer_command.hpp"
+#include "klopfdog/study/experimenter.hpp"
 #include "terminal.hpp"
 
 namespace {
@@ -64,7 +64,7 @@ Options parse(cli::Arguments& args) {
 // stamped with the time it arrived, as lcm-logger would.
 class SessionRecorder {
  public:
-  SessionRecorder(bridge::Transport& transport, const std::string& path, const bridge::Channels& channels,
+  SessionRecorder(bridge::LcmTransport& transport, const std::string& path, const bridge::Channels& channels,
                   const std::string& dog)
       : transport_(transport),
         log_(lcm_eventlog_create(path.c_str(), "w")),
@@ -98,7 +98,7 @@ class SessionRecorder {
     if (lcm_eventlog_write_event(recorder.log_, &event) == 0) ++recorder.events_;
   }
 
-  bridge::Transport& transport_;
+  bridge::LcmTransport& transport_;
   lcm_eventlog_t* log_;
   std::string sensor_frame_;
   lcm_subscription_t* subscription_ = nullptr;
@@ -107,7 +107,7 @@ class SessionRecorder {
 };
 
 // The console's requests and marks go on LCM; what it says goes to standard output.
-class LcmOutput final : public tools::ExperimenterOutput {
+class LcmOutput final : public study::ExperimenterOutput {
  public:
   LcmOutput(bridge::Publisher& publisher, const bridge::Channels& channels)
       : publisher_(publisher), channels_(channels) {}
@@ -140,15 +140,15 @@ class LcmOutput final : public tools::ExperimenterOutput {
 
 int run(const Options& o) {
   const bridge::Channels channels(o.dog);
-  bridge::Transport transport(bridge::resolve_lcm_url(o.lcm_url));
+  bridge::LcmTransport transport(bridge::resolve_lcm_url(o.lcm_url));
   bridge::Publisher publisher(transport);
   std::unique_ptr<SessionRecorder> recorder;
   if (!o.log_path.empty())
     recorder = std::make_unique<SessionRecorder>(transport, o.log_path, channels, o.dog);
   LcmOutput output(publisher, channels);
-  tools::Experimenter experimenter(o.subject, KLOPFDOG_VERSION, output);
+  study::Experimenter experimenter(o.subject, KLOPFDOG_VERSION, output);
   bridge::Inbox<lcmt_sensor_frame> frames(
-      &transport, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { experimenter.on_frame(f); }, {},
+      &transport, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { experimenter.on_update(f); }, {},
       "klopfdog study-console");
   bridge::Inbox<lcmt_brain_installed> answers(
       &transport, channels.brain_installed,

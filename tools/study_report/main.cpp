@@ -10,8 +10,8 @@
 #include "cli.hpp"
 #include "klopfdog/bridge/channels.hpp"
 #include "klopfdog/lcmt_trainer_command.hpp"
+#include "klopfdog/study/outputs.hpp"
 #include "klopfdog/study/study_marks.hpp"
-#include "outputs.hpp"
 
 namespace {
 
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
           "the logs hold no complete trial (klopfdog teach --study or study-console marks them)");
     study::sort_rows(rows);
     return [rows, out, count = logs.size()] {
-      const auto paths = tools::write_outputs(rows, out);
+      const auto paths = study::write_outputs(rows, out);
       std::printf("klopfdog study-report: %zu trials from %zu logs; report %s\n", rows.size(), count,
                   paths.report.c_str());
       return paths.plotted ? cli::kExitOk : cli::kExitFailure;

@@ -14,9 +14,9 @@
 #include <thread>
 
 #include "cli.hpp"
-#include "experimenter.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/sim/camera.hpp"
+#include "klopfdog/study/experimenter.hpp"
 #include "klopfdog/study/session_log.hpp"
 #include "klopfdog/study/sim_arena.hpp"
 #include "klopfdog/study/trace.hpp"
@@ -45,23 +45,23 @@ const char* kUsage =
 
 // What the person's hands hold now; each key flips one.
 struct Hands {
-  bool touch[study::kTouchCount] = {};
+  bool touch[hal::kTouchSensorCount] = {};
   bool chest = false;
   bool ball = false;
 };
 
 bool apply_key(int key, Hands& hands, study::Arena& arena) {
-  const auto flip_touch = [&](study::Touch t) {
+  const auto flip_touch = [&](hal::TouchSensor t) {
     auto& on = hands.touch[static_cast<int>(t)];
     on = !on;
     on ? arena.press(t) : arena.release(t);
   };
   switch (key) {
-    case 'h': flip_touch(study::Touch::kHead); break;
-    case '1': flip_touch(study::Touch::kBackFront); break;
-    case '2': flip_touch(study::Touch::kBackMiddle); break;
-    case '3': flip_touch(study::Touch::kBackRear); break;
-    case 'c': flip_touch(study::Touch::kChin); break;
+    case 'h': flip_touch(hal::TouchSensor::kHead); break;
+    case '1': flip_touch(hal::TouchSensor::kBackFront); break;
+    case '2': flip_touch(hal::TouchSensor::kBackMiddle); break;
+    case '3': flip_touch(hal::TouchSensor::kBackRear); break;
+    case 'c': flip_touch(hal::TouchSensor::kChin); break;
     case 'x':
       hands.chest = !hands.chest;
       hands.chest ? arena.hold_hand_at_chest() : arena.remove_hand();
@@ -82,7 +82,7 @@ bool apply_key(int key, Hands& hands, study::Arena& arena) {
 std::string held(const Hands& hands) {
   std::string text;
   const char* names[] = {"head", "back_front", "back_middle", "back_rear", "chin"};
-  for (int t = 0; t < study::kTouchCount; ++t) {
+  for (int t = 0; t < hal::kTouchSensorCount; ++t) {
     if (hands.touch[t]) text += std::string(names[t]) + " ";
   }
   if (hands.chest) text += "hand_at_chest ";
@@ -93,31 +93,31 @@ std::string held(const Hands& hands) {
 // Study mode in the simulator: the shared experimenter (tools/study_console) with its
 // requests answered at once, in process, by installing the variant of the study sets
 // in the session's brain and log, as a study brain would over LCM.
-class InProcessStudy final : public tools::ExperimenterOutput {
+class InProcessStudy final : public study::ExperimenterOutput {
  public:
   InProcessStudy(study::SessionLog& log, int subject)
       : log_(log),
         variants_(core::study_variants(
             core::load_study_sets(std::string(KLOPFDOG_CONFIG_DIR) + "/study-sets.yaml"))),
         experimenter_(subject, KLOPFDOG_VERSION, *this) {
-    experimenter_.begin(tools::Experimenter::Clock::now());
+    experimenter_.begin(study::Experimenter::Clock::now());
   }
 
   bool key(int key) {  // only the capitals: the small letters are the dog's
-    return std::isupper(key) && experimenter_.key(key, tools::Experimenter::Clock::now());
+    return std::isupper(key) && experimenter_.key(key, study::Experimenter::Clock::now());
   }
   void watch(const study::Observation& now) {
     lcmt_sensor_frame frame{};
-    frame.utime = log_.last_frame_utime();
+    frame.utime = log_.last_update_utime();
     frame.action = static_cast<std::int8_t>(now.body_action);
-    experimenter_.on_frame(frame);
+    experimenter_.on_update(frame);
   }
   std::string status() const { return experimenter_.status() + (said_.empty() ? "" : " | " + said_); }
 
   void select(const lcmt_brain_select& request) override {
     lcmt_brain_installed answer{};
     answer.schema_version = lcmt_brain_installed::SCHEMA_VERSION;
-    answer.utime = log_.last_frame_utime();
+    answer.utime = log_.last_update_utime();
     answer.request = request.request;
     answer.set = request.set;
     answer.phase = request.phase;
@@ -133,7 +133,7 @@ class InProcessStudy final : public tools::ExperimenterOutput {
     }
     experimenter_.on_installed(answer);
   }
-  // SessionLog stamps the mark with the frame the experimenter saw last.
+  // SessionLog stamps the mark with the sensor update the experimenter saw last.
   void mark(std::int64_t, const std::string& note) override { log_.mark(note); }
   void say(const std::string& line) override { said_ = line; }
 
@@ -148,7 +148,7 @@ class InProcessStudy final : public tools::ExperimenterOutput {
 
   study::SessionLog& log_;
   std::vector<core::StudyVariant> variants_;
-  tools::Experimenter experimenter_;
+  study::Experimenter experimenter_;
   std::string said_;
 };
 
@@ -168,7 +168,7 @@ class Session {
   explicit Session(const Options& o)
       : brain_(core::load_brain_config(o.config_path)), sim_(study::SimArenaConfig{brain_, o.seed, true}) {
     if (!o.log_path.empty()) {
-      log_ = std::make_unique<study::SessionLog>(o.log_path, sim_, brain_, "");
+      log_ = std::make_unique<study::SessionLog>(o.log_path, sim_, "");
       top_ = log_.get();
     }
     if (!o.trace_path.empty()) {
@@ -195,6 +195,7 @@ class Session {
       std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(now.time_s / o.speed));
     }
     view.draw(sim_, held(hands_), last_key_, study_line());
+    if (log_) log_->finish();
   }
 
  private:

@@ -30,7 +30,7 @@ class BodyLink {
   BodyLink(Transport& transport, const Channels& channels, Handlers handlers);
 
   // Publishes one frame with its derived stimuli; remembers it as the frame to be acked.
-  bool publish_frame(const hal::SensorFrame& frame, const hal::Stimuli& stimuli) noexcept;
+  bool publish_update(const hal::SensorUpdate& frame, const hal::Stimuli& stimuli) noexcept;
   bool publish_event(const actions::ActionEvent& event, std::int64_t utime) noexcept;
   // `text` should be a short fixed text (it is copied into a reserved string).
   bool publish_heartbeat(std::int64_t utime, std::int8_t state, std::int8_t watchdog,
@@ -44,9 +44,9 @@ class BodyLink {
   bool wait_for_ack(std::chrono::milliseconds timeout) noexcept;
   bool acked() const noexcept;
 
-  // Watchdog: wall-clock time since the brain was last heard (any valid heartbeat);
-  // since construction when never.
-  Clock::duration brain_silence() const noexcept { return Clock::now() - last_brain_heartbeat_; }
+  // Watchdog: wall-clock time since the brain was last heard (a valid heartbeat or
+  // command); since construction when never.
+  Clock::duration brain_silence() const noexcept { return Clock::now() - last_heard_; }
   bool brain_silent() const noexcept { return brain_silence() >= kBrainWatchdog; }
   bool brain_heard() const noexcept { return brain_heard_; }
   const lcmt_heartbeat& last_brain_heartbeat() const noexcept { return brain_heartbeat_; }
@@ -62,7 +62,7 @@ class BodyLink {
   lcmt_action_event event_;
   lcmt_heartbeat heartbeat_;
   lcmt_heartbeat brain_heartbeat_;
-  Clock::time_point last_brain_heartbeat_;
+  Clock::time_point last_heard_;
   bool brain_heard_ = false;
   long long frames_published_ = 0;
   Inbox<lcmt_action_command> commands_;

@@ -3,16 +3,15 @@
 // step out. The live brain (tools/brain) and the log replay drive the same class,
 // which is what makes replay exact.
 //
-// Real-time rule: after construction on_frame() allocates nothing, and the brain's
+// Real-time rule: after construction on_update() allocates nothing, and the brain's
 // time is the frames' utime only, never a clock (test/bridge/test_bridge_no_allocation.cpp).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include "klopfdog/bridge/channels.hpp"
+#include "klopfdog/bridge/brain_sink.hpp"
 #include "klopfdog/bridge/inbox.hpp"
-#include "klopfdog/bridge/publisher.hpp"
 #include "klopfdog/core/brain_config.hpp"
 #include "klopfdog/core/network.hpp"
 #include "klopfdog/core/period_sampler.hpp"
@@ -20,48 +19,21 @@
 
 namespace klopfdog::bridge {
 
-// Where the brain's messages go: LCM when live, a recorder when replaying.
-class BrainSink {
- public:
-  virtual ~BrainSink() = default;
-  virtual void stimulus_event(const lcmt_stimulus_event& message) noexcept = 0;
-  virtual void brain_state(const lcmt_brain_state& message) noexcept = 0;
-  virtual void action_command(const lcmt_action_command& message) noexcept = 0;
-};
-
-class LcmBrainSink final : public BrainSink {
- public:
-  LcmBrainSink(Publisher& publisher, const Channels& channels) : publisher_(publisher), channels_(channels) {}
-  void stimulus_event(const lcmt_stimulus_event& m) noexcept override {
-    publisher_.publish(channels_.stimulus_event, m);
-  }
-  void brain_state(const lcmt_brain_state& m) noexcept override {
-    publisher_.publish(channels_.brain_state, m);
-  }
-  void action_command(const lcmt_action_command& m) noexcept override {
-    publisher_.publish(channels_.action_command, m);
-  }
-
- private:
-  Publisher& publisher_;
-  const Channels& channels_;
-};
-
 class BrainNode {
  public:
   // The config must name only the body's stimuli and actions (core::check_names_for_body);
   // throws std::invalid_argument otherwise.
   BrainNode(const core::BrainConfig& config, BrainSink& sink);
 
-  // One validated frame. Steps the network when the frame crosses a period
+  // One validated sensor update. Steps the network when the update crosses a period
   // boundary (core::PeriodSampler); a utime that goes backwards (the body
   // restarted) forgets the recent history but keeps the weights.
-  void on_frame(const lcmt_sensor_frame& frame) noexcept;
+  void on_update(const lcmt_sensor_frame& update) noexcept;
 
-  // The brain's heartbeat, filled in place: the ack of the last frame handled plus
-  // the receiving side's counters.
-  const lcmt_heartbeat& heartbeat(const InboxCounters& counters, std::int8_t state,
-                                  const char* text) noexcept;
+  // The brain's heartbeat, filled in place: the ack of the last update handled plus
+  // the receiving side's counters and the messages it failed to publish.
+  const lcmt_heartbeat& heartbeat(const InboxCounters& counters, long long publish_failures,
+                                  std::int8_t state, const char* text) noexcept;
 
   // Starts this brain afresh (initial weights, no history, steps counted from 0) to
   // take over from `previous`, the brain that ran until now (a study brain's set
@@ -73,7 +45,6 @@ class BrainNode {
   const core::Network& network() const noexcept { return network_; }
   const core::BrainConfig& config() const noexcept { return config_; }
   long long steps() const noexcept { return step_; }
-  long long restarts() const noexcept { return restarts_; }
   bool last_frame_stepped() const noexcept { return stepped_; }
   bool last_frame_restarted() const noexcept { return restarted_; }
   std::int64_t last_frame_number() const noexcept { return last_frame_number_; }
@@ -101,7 +72,6 @@ class BrainNode {
   lcmt_stimulus_event event_;
   lcmt_heartbeat heartbeat_;
   long long step_ = 0;
-  long long restarts_ = 0;
   bool stepped_ = false;
   bool restarted_ = false;
   std::int64_t last_frame_number_ = -1;

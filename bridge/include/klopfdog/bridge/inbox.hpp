@@ -4,8 +4,6 @@
 // never reaches the handler and never throws out of here.
 #pragma once
 
-#include <lcm/lcm.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -95,12 +93,11 @@ class Inbox {
         const char* who = "klopfdog")
       : channel_(std::move(channel)), handler_(std::move(handler)), on_drop_(std::move(on_drop)), log_(who) {
     prepare(message_);
-    if (transport) subscription_ = lcm_subscribe(transport->lcm(), channel_.c_str(), &Inbox::on_raw, this);
-    if (transport && !subscription_) throw TransportError("cannot subscribe to " + channel_);
+    if (transport) subscription_ = transport->subscribe(channel_, &Inbox::on_raw, this);
     transport_ = transport;
   }
   ~Inbox() {
-    if (transport_ && subscription_) lcm_unsubscribe(transport_->lcm(), subscription_);
+    if (transport_) transport_->unsubscribe(subscription_);
   }
   Inbox(const Inbox&) = delete;
   Inbox& operator=(const Inbox&) = delete;
@@ -119,20 +116,17 @@ class Inbox {
       case Verdict::kWrongType: ++counters_.wrong_type; break;
       case Verdict::kInvalid: ++counters_.invalid; break;
     }
-    last_problem_ = problem;
     log_.report(channel_.c_str(), problem);
     if (on_drop_) on_drop_(problem);
     return false;
   }
 
   const InboxCounters& counters() const noexcept { return counters_; }
-  const char* last_problem() const noexcept { return last_problem_; }  // nullptr when none yet
   const std::string& channel() const noexcept { return channel_; }
-  RateLimitedLog& log() noexcept { return log_; }
 
  private:
-  static void on_raw(const lcm_recv_buf_t* buffer, const char*, void* self) {
-    static_cast<Inbox*>(self)->accept(buffer->data, buffer->data_size);
+  static void on_raw(const void* data, std::size_t size, void* self) {
+    static_cast<Inbox*>(self)->accept(data, size);
   }
 
   std::string channel_;
@@ -141,9 +135,8 @@ class Inbox {
   RateLimitedLog log_;
   Message message_;
   InboxCounters counters_;
-  const char* last_problem_ = nullptr;
   Transport* transport_ = nullptr;
-  lcm_subscription_t* subscription_ = nullptr;
+  Transport::Subscription* subscription_ = nullptr;
 };
 
 }  // namespace klopfdog::bridge

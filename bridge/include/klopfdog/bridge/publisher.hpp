@@ -1,9 +1,8 @@
-// Publishes LCM messages without allocating. LCM 1.3's templated
-// lcm::LCM::publish() allocates a buffer on every call; this encodes with the
-// generated encode() into a buffer reserved once and publishes the raw bytes.
+// Publishes messages without allocating. LCM 1.3's templated lcm::LCM::publish()
+// allocates a buffer on every call; this encodes with the generated encode() into a
+// buffer reserved once and publishes the raw bytes. Failures are counted: the
+// process reports them in its heartbeat.
 #pragma once
-
-#include <lcm/lcm.h>
 
 #include <cstdint>
 #include <string>
@@ -18,18 +17,17 @@ class Publisher {
   static constexpr std::size_t kDefaultCapacity = 64 * 1024;
 
   explicit Publisher(Transport& transport, std::size_t capacity = kDefaultCapacity)
-      : lcm_(transport.lcm()), buffer_(capacity) {}
+      : transport_(transport), buffer_(capacity) {}
 
   // Encodes `message` and publishes it on `channel`. Returns false (and counts a
   // failure) when it does not fit the buffer or LCM refuses it. Never allocates.
   template <class Message>
   bool publish(const std::string& channel, const Message& message) noexcept {
     const int size = encode(message);
-    if (size < 0 || lcm_publish(lcm_, channel.c_str(), buffer_.data(), static_cast<unsigned>(size)) != 0) {
+    if (size < 0 || !transport_.publish(channel, buffer_.data(), static_cast<std::size_t>(size))) {
       ++failures_;
       return false;
     }
-    ++published_;
     return true;
   }
 
@@ -40,13 +38,11 @@ class Publisher {
   }
   const std::uint8_t* data() const noexcept { return buffer_.data(); }
 
-  long long published() const noexcept { return published_; }
   long long failures() const noexcept { return failures_; }
 
  private:
-  lcm_t* lcm_;
+  Transport& transport_;
   std::vector<std::uint8_t> buffer_;
-  long long published_ = 0;
   long long failures_ = 0;
 };
 

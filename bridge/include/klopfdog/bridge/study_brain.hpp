@@ -3,7 +3,7 @@
 // finding-US brains (one behaviour alone) is built at start, so that a swap asked
 // for on BRAIN_SELECT only starts another prepared brain afresh.
 //
-// Real-time rule: after construction neither on_frame() nor select() allocates.
+// Real-time rule: after construction neither on_update() nor select() allocates.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +21,7 @@ class StudyBrain {
   // Throws std::invalid_argument when a configuration names what the body lacks.
   StudyBrain(const core::StudySets& sets, BrainSink& sink);
 
-  void on_frame(const lcmt_sensor_frame& frame) noexcept { active_->node->on_frame(frame); }
+  void on_update(const lcmt_sensor_frame& update) noexcept { active_->node->on_update(update); }
 
   // Installs what `request` asks for, or refuses it and keeps the running brain;
   // the answer to publish on BRAIN_INSTALLED, filled in place.

@@ -1,9 +1,13 @@
-// One LCM instance: the URL it talks on, and the multicast-route check that turns
-// LCM's silent failure on a host without a multicast route into an error naming the fix.
+// Where messages travel. `Transport` is the interface the bridge's publishers and
+// inboxes use; `LcmTransport` is LCM: UDP multicast between processes (the real path,
+// with the multicast-route check that turns LCM's silent failure on a host without a
+// route into an error naming the fix), or `memq://`, LCM's in-process queue, on which
+// unit tests run body and brain in one process without touching the network.
 #pragma once
 
 #include <lcm/lcm.h>
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -27,21 +31,40 @@ std::string multicast_route_problem(const std::string& url);
 
 class Transport {
  public:
-  // Checks the multicast route, then creates the LCM instance. Throws TransportError.
-  explicit Transport(const std::string& url);
-  ~Transport();
-  Transport(const Transport&) = delete;
-  Transport& operator=(const Transport&) = delete;
+  // Called with each message's raw bytes on a subscribed channel; must not throw.
+  using Receiver = void (*)(const void* data, std::size_t size, void* context);
+  struct Subscription;
 
-  lcm_t* lcm() const noexcept { return lcm_; }
-  const std::string& url() const noexcept { return url_; }
-  int fileno() const noexcept { return lcm_get_fileno(lcm_); }
-
+  virtual ~Transport() = default;
+  virtual const std::string& url() const noexcept = 0;
+  // Sends `size` bytes on `channel`; false when the transport refuses them.
+  virtual bool publish(const std::string& channel, const void* data, std::size_t size) noexcept = 0;
+  // Hears exactly `channel` until unsubscribed. Throws TransportError.
+  virtual Subscription* subscribe(const std::string& channel, Receiver receiver, void* context) = 0;
+  virtual void unsubscribe(Subscription* subscription) noexcept = 0;
   // Handles every message already waiting, or waits up to timeout_ms for one.
-  // Returns the number of messages handled, or -1 on an LCM error. With `also` (a
+  // Returns the number of messages handled, or -1 on an error. With `also` (a
   // descriptor, e.g. Ers7Body::frame_fd) the wait ends as well when `also` is readable;
   // `also` is not read.
-  int handle(int timeout_ms, int also = -1) noexcept;
+  virtual int handle(int timeout_ms, int also = -1) noexcept = 0;
+};
+
+class LcmTransport final : public Transport {
+ public:
+  // Checks the multicast route (udpm://), then creates the LCM instance. Throws TransportError.
+  explicit LcmTransport(const std::string& url);
+  ~LcmTransport() override;
+  LcmTransport(const LcmTransport&) = delete;
+  LcmTransport& operator=(const LcmTransport&) = delete;
+
+  const std::string& url() const noexcept override { return url_; }
+  bool publish(const std::string& channel, const void* data, std::size_t size) noexcept override;
+  Subscription* subscribe(const std::string& channel, Receiver receiver, void* context) override;
+  void unsubscribe(Subscription* subscription) noexcept override;
+  int handle(int timeout_ms, int also = -1) noexcept override;
+
+  // For what LCM does beyond channels of klopfdog's types (e.g. a recorder of every channel).
+  lcm_t* lcm() const noexcept { return lcm_; }
 
  private:
   std::string url_;

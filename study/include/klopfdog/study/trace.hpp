@@ -23,8 +23,8 @@ class BrainTrace {
 class TracedArena final : public Arena {
  public:
   TracedArena(Arena& inner, BrainTrace& trace) : inner_(inner), trace_(trace) { trace_.header(inner_); }
-  void press(Touch t) override { inner_.press(t); }
-  void release(Touch t) override { inner_.release(t); }
+  void press(hal::TouchSensor t) override { inner_.press(t); }
+  void release(hal::TouchSensor t) override { inner_.release(t); }
   void hold_hand_at_chest() override { inner_.hold_hand_at_chest(); }
   void remove_hand() override { inner_.remove_hand(); }
   void show_ball(const BallPlacement& p) override { inner_.show_ball(p); }
@@ -40,6 +40,8 @@ class TracedArena final : public Arena {
   double activity(int n) const override { return inner_.activity(n); }
   double net_weight(int n, int i) const override { return inner_.net_weight(n, i); }
   double brain_input(int i) const override { return inner_.brain_input(i); }
+  void install_brain(const core::BrainConfig& brain) override { inner_.install_brain(brain); }
+  bool record(ChannelRecorder* recorder) override { return inner_.record(recorder); }
 
  private:
   Arena& inner_;

@@ -1,22 +1,24 @@
 // What a trainer (a person or a virtual subject) acts on and sees: the dog's
-// sensors they can touch, the ball they can show, and what the dog is doing.
-// The in-process SimArena runs the simulated body and the brain in one process;
-// an arena over the LCM bridge implements the same interface.
+// sensors they can touch, the ball they can show, and what the dog is doing. The
+// study asks everything it needs of the dog, ground truth included, through this
+// interface; the simulated dog's arenas (study/sim: in process, or over LCM) implement it.
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "klopfdog/bridge/brain_sink.hpp"
+#include "klopfdog/core/brain_config.hpp"
+#include "klopfdog/lcmt_sensor_frame.hpp"
 #include "klopfdog/robot/actions.hpp"
 #include "klopfdog/robot/hal.hpp"
 #include "klopfdog/robot/stimuli.hpp"
 
 namespace klopfdog::study {
-
-enum class Touch { kHead = 0, kBackFront, kBackMiddle, kBackRear, kChin, kCount };
-inline constexpr int kTouchCount = static_cast<int>(Touch::kCount);
-const char* touch_name(Touch touch);
 
 // Where the trainer holds the ball, relative to the dog when it is shown.
 struct BallPlacement {
@@ -31,21 +33,30 @@ struct BallPlacement {
 // Ground truth and brain state after one 32 ms sensor update.
 struct Observation {
   double time_s = 0.0;          // simulated time since the arena started
+  std::int64_t utime = 0;       // the body's clock at the last sensor update, the time log marks carry
   double x_m = 0.0, y_m = 0.0;  // torso centre on the floor
   double heading_rad = 0.0;     // the torso's x axis, from world x
   hal::Posture posture = hal::Posture::kStanding;
   actions::Action body_action = actions::kNone;  // what the body is carrying out
   bool fallen = false;
-  hal::Stimuli stimuli{};      // as the HAL derived them
-  bool brain_stepped = false;  // the brain stepped on this update
-  int selected = -1;           // the brain's selection at its last step (-1: none)
+  hal::Stimuli stimuli{};          // as the HAL derived them
+  bool brain_stepped = false;      // the brain stepped on this update
+  int selected = -1;               // the brain's selection at its last step (-1: none)
+  std::array<double, 3> ball_m{};  // where the ball is, world frame (ground truth)
+};
+
+// Hears everything a trial's dog puts on the channels as it happens: each sensor
+// update and, through the brain's sink, the brain's messages.
+class ChannelRecorder : public bridge::BrainSink {
+ public:
+  virtual void sensor_update(const lcmt_sensor_frame& update) noexcept = 0;
 };
 
 class Arena {
  public:
   virtual ~Arena() = default;
-  virtual void press(Touch touch) = 0;
-  virtual void release(Touch touch) = 0;
+  virtual void press(hal::TouchSensor touch) = 0;
+  virtual void release(hal::TouchSensor touch) = 0;
   virtual void hold_hand_at_chest() = 0;
   virtual void remove_hand() = 0;
   virtual void show_ball(const BallPlacement& placement) = 0;
@@ -59,10 +70,21 @@ class Arena {
   virtual double activity(int neuron) const = 0;
   virtual double net_weight(int neuron, int input) const = 0;
   virtual double brain_input(int input) const = 0;  // the value of the last brain step
+  // Swaps the behaviour set: the brain starts afresh with `brain`; the body carries on.
+  virtual void install_brain(const core::BrainConfig& brain) = 0;
+  // Sends every message of the dog's to `recorder` from now on (nullptr: none). False
+  // when this arena cannot (its messages travel on LCM, where lcm-logger records them).
+  virtual bool record(ChannelRecorder* recorder) = 0;
 
   void release_hands();  // every touch released, hand and ball away
   // Advances until `seconds` more have passed.
   void wait(double seconds);
 };
+
+// The dog a trial runs on, made for it: the trial's brain configuration, its
+// simulator seed and a name unique to the trial (for its channels, when it has any).
+// study/sim's simulated_dog() makes the simulated dog's, in process or over LCM.
+using ArenaFactory = std::function<std::unique_ptr<Arena>(const core::BrainConfig& brain,
+                                                          std::uint64_t sim_seed, const std::string& trial)>;
 
 }  // namespace klopfdog::study

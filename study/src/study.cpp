@@ -13,10 +13,8 @@
 #include <stdexcept>
 
 #include "klopfdog/core/config_file.hpp"
-#include "klopfdog/study/bridge_arena.hpp"
 #include "klopfdog/study/phases.hpp"
 #include "klopfdog/study/session_log.hpp"
-#include "klopfdog/study/sim_arena.hpp"
 #include "klopfdog/study/trace.hpp"
 
 namespace klopfdog::study {
@@ -37,14 +35,14 @@ core::BrainConfig load(const StudyConfig& config, const std::string& file) {
   return core::load_brain_config((std::filesystem::path(config.config_dir) / file).string());
 }
 
-// The US of forward, sit and backward in a brain, in kTaskActions order.
+// The US of forward, sit and backward in a brain, in actions::kBrainActions order.
 std::array<std::string, 3> us_of_actions(const core::BrainConfig& brain) {
   std::array<std::string, 3> us;
   for (std::size_t i = 0; i < 3; ++i) {
-    const int n = brain.neuron_index(actions::action_name(kTaskActions[i]));
+    const int n = brain.neuron_index(actions::action_name(actions::kBrainActions[i]));
     if (n < 0)
       throw std::invalid_argument(std::string("the brain has no action ") +
-                                  actions::action_name(kTaskActions[i]));
+                                  actions::action_name(actions::kBrainActions[i]));
     us[i] = brain.neurons[static_cast<std::size_t>(n)].us;
   }
   return us;
@@ -78,48 +76,43 @@ std::string trial_name(const TrialRow& row) {
          row.set + "-" + row.action;
 }
 
-// Runs `phase` on the arena, through an LCM session log and a brain trace when the
-// study keeps them.
-template <typename Phase>
-auto recorded(const StudyConfig& config, const TrialRow& row, const core::BrainConfig& brain,
-              Arena& trial_arena, Phase phase) {
-  std::unique_ptr<SessionLog> log;
-  Arena* arena = &trial_arena;
-  auto* sim_arena = dynamic_cast<SimArena*>(&trial_arena);
-  if (!config.lcm_log_dir.empty() && sim_arena) {  // over the bridge, lcm-logger records the wire instead
-    std::filesystem::create_directories(config.lcm_log_dir);
-    log = std::make_unique<SessionLog>(
-        (std::filesystem::path(config.lcm_log_dir) / (trial_name(row) + ".lcmlog")).string(), *sim_arena,
-        brain, "",
-        "version=" + row.version + ";study_seed=" + std::to_string(row.study_seed) +
-            ";subject=" + std::to_string(row.subject) + ";subject_seed=" + std::to_string(row.subject_seed) +
-            ";set_order=" + row.set_order + ";phase=" + row.phase + ";trial=" + std::to_string(row.trial) +
-            ";set=" + row.set + ";action=" + row.action + ";config=" + row.config +
-            ";sim_seed=" + std::to_string(row.sim_seed));  // within the note's 256 characters
-    arena = log.get();
-  }
-  if (config.trace_dir.empty()) return phase(*arena);
-  std::filesystem::create_directories(config.trace_dir);
-  std::ofstream out(std::filesystem::path(config.trace_dir) / (trial_name(row) + ".csv"));
-  BrainTrace trace(out);
-  TracedArena traced_arena(*arena, trace);
-  return phase(traced_arena);
+std::string about(const TrialRow& row) {
+  return "version=" + row.version + ";study_seed=" + std::to_string(row.study_seed) +
+         ";subject=" + std::to_string(row.subject) + ";subject_seed=" + std::to_string(row.subject_seed) +
+         ";set_order=" + row.set_order + ";phase=" + row.phase + ";trial=" + std::to_string(row.trial) +
+         ";set=" + row.set + ";action=" + row.action + ";config=" + row.config +
+         ";sim_seed=" + std::to_string(row.sim_seed);  // within the note's 256 characters
 }
 
-// The trial's dog: in-process, or with its brain in a `klopfdog brain` process over LCM.
+// Runs `phase` on the arena, through an LCM session log and a brain trace when the
+// study keeps them. Over the bridge lcm-logger records the wire instead: such an
+// arena declines to be recorded here.
+template <typename Phase>
+auto recorded(const StudyConfig& config, const TrialRow& row, Arena& trial_arena, Phase phase) {
+  std::unique_ptr<SessionLog> log;
+  Arena* arena = &trial_arena;
+  if (!config.lcm_log_dir.empty() && trial_arena.record(nullptr)) {
+    std::filesystem::create_directories(config.lcm_log_dir);
+    const auto path = std::filesystem::path(config.lcm_log_dir) / (trial_name(row) + ".lcmlog");
+    log = std::make_unique<SessionLog>(path.string(), trial_arena, "", about(row));
+    arena = log.get();
+  }
+  auto result = [&] {
+    if (config.trace_dir.empty()) return phase(*arena);
+    std::filesystem::create_directories(config.trace_dir);
+    std::ofstream out(std::filesystem::path(config.trace_dir) / (trial_name(row) + ".csv"));
+    BrainTrace trace(out);
+    TracedArena traced_arena(*arena, trace);
+    return phase(traced_arena);
+  }();
+  if (log) log->finish();
+  return result;
+}
+
 std::unique_ptr<Arena> make_arena(const StudyConfig& config, const TrialRow& row,
                                   const core::BrainConfig& brain) {
-  if (config.brain_program.empty())
-    return std::make_unique<SimArena>(SimArenaConfig{brain, row.sim_seed, true});
-  BridgeArenaConfig bridge;
-  bridge.brain = brain;
-  bridge.seed = row.sim_seed;
-  bridge.brain_program = config.brain_program;
-  bridge.dog = "k" + std::to_string(::getpid()) + "-" + std::to_string(row.subject) + "-" +
-               row.phase.substr(0, 1) + std::to_string(row.trial);
-  bridge.lcm_url = config.lcm_url;
-  bridge.work_dir = std::filesystem::temp_directory_path().string();
-  return std::make_unique<BridgeArena>(bridge);
+  if (!config.arena) throw std::logic_error("the study has no arena to run its trials on");
+  return config.arena(brain, row.sim_seed, trial_name(row));
 }
 
 struct Behaviour {
@@ -130,7 +123,7 @@ struct Behaviour {
 void run_finding(const StudyConfig& config, int index, Subject& subject, std::vector<TrialRow>& rows) {
   std::vector<Behaviour> behaviours;
   for (const auto& set : set_order(config, index)) {
-    for (auto action : kTaskActions) behaviours.push_back({set, action});
+    for (auto action : actions::kBrainActions) behaviours.push_back({set, action});
   }
   std::shuffle(behaviours.begin(), behaviours.end(),
                subject.random());  // installed in random order (section 6.1.1)
@@ -143,8 +136,7 @@ void run_finding(const StudyConfig& config, int index, Subject& subject, std::ve
     const auto brain = with_only(load(config, row.config), b.action);
     row.us = brain.neurons[0].us;
     const auto arena = make_arena(config, row, brain);
-    const auto found =
-        recorded(config, row, brain, *arena, [&](Arena& a) { return find_us(subject, a, b.action); });
+    const auto found = recorded(config, row, *arena, [&](Arena& a) { return find_us(subject, a, b.action); });
     row.success = found.found ? 1 : 0;
     row.time_s = found.time_s;
     row.attempts = found.attempts;
@@ -168,7 +160,7 @@ void run_training(const StudyConfig& config, int index, Subject& subject, std::v
     row.us = us[0] + "+" + us[1] + "+" + us[2];
     const auto arena = make_arena(config, row, brain);
     const auto plan = plan_for(us, other);
-    const auto result = recorded(config, row, brain, *arena, [&](Arena& a) {
+    const auto result = recorded(config, row, *arena, [&](Arena& a) {
       return train_and_perform(subject, a, plan, config.thresholds);
     });
     row.success = result.success ? 1 : 0;

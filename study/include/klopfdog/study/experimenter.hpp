@@ -18,7 +18,7 @@
 #include "klopfdog/lcmt_brain_select.hpp"
 #include "klopfdog/lcmt_sensor_frame.hpp"
 
-namespace klopfdog::tools {
+namespace klopfdog::study {
 
 class ExperimenterOutput {
  public:
@@ -38,7 +38,7 @@ class Experimenter {
 
   void begin(Clock::time_point now);         // installs the natural set's training brain
   bool key(int key, Clock::time_point now);  // false when the key means nothing here
-  void on_frame(const lcmt_sensor_frame& frame);
+  void on_update(const lcmt_sensor_frame& update);
   void on_installed(const lcmt_brain_installed& answer);
   void tick(Clock::time_point now);  // gives up on an unanswered request
 
@@ -73,4 +73,4 @@ class Experimenter {
   int trials_done_ = 0;
 };
 
-}  // namespace klopfdog::tools
+}  // namespace klopfdog::study

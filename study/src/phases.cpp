@@ -20,24 +20,24 @@ double gesture_duration_s(Gesture gesture) {
 }
 
 // Starts a gesture on the arena; the unsensed ones only cost time.
-void begin_gesture(Arena& arena, Gesture gesture, const BallPlacement& ball, Touch back_button) {
+void begin_gesture(Arena& arena, Gesture gesture, const BallPlacement& ball, hal::TouchSensor back_button) {
   switch (gesture) {
     case Gesture::kShowBall: arena.show_ball(ball); break;
-    case Gesture::kPatHead: arena.press(Touch::kHead); break;
+    case Gesture::kPatHead: arena.press(hal::TouchSensor::kHead); break;
     case Gesture::kPressBack: arena.press(back_button); break;
     case Gesture::kHandAtChest: arena.hold_hand_at_chest(); break;
-    case Gesture::kPressChin: arena.press(Touch::kChin); break;
+    case Gesture::kPressChin: arena.press(hal::TouchSensor::kChin); break;
     default: break;
   }
 }
 
-void end_gesture(Arena& arena, Gesture gesture, Touch back_button) {
+void end_gesture(Arena& arena, Gesture gesture, hal::TouchSensor back_button) {
   switch (gesture) {
     case Gesture::kShowBall: arena.hide_ball(); break;
-    case Gesture::kPatHead: arena.release(Touch::kHead); break;
+    case Gesture::kPatHead: arena.release(hal::TouchSensor::kHead); break;
     case Gesture::kPressBack: arena.release(back_button); break;
     case Gesture::kHandAtChest: arena.remove_hand(); break;
-    case Gesture::kPressChin: arena.release(Touch::kChin); break;
+    case Gesture::kPressChin: arena.release(hal::TouchSensor::kChin); break;
     default: break;
   }
 }
@@ -63,9 +63,9 @@ BallPlacement training_ball(Subject& subject) {
   return {ahead(subject.random()), left(subject.random()), height(subject.random())};
 }
 
-Touch random_back_button(Subject& subject) {
+hal::TouchSensor random_back_button(Subject& subject) {
   std::uniform_int_distribution<int> button(1, 3);
-  return static_cast<Touch>(button(subject.random()));
+  return static_cast<hal::TouchSensor>(button(subject.random()));
 }
 
 std::string action_of_selection(const Arena& arena, int selected) {
@@ -87,7 +87,7 @@ FindingResult find_us(Subject& subject, Arena& arena, actions::Action wanted) {
     arena.wait(subject.think_s());
     std::discrete_distribution<int> pick(weights.begin(), weights.end());
     const auto gesture = static_cast<Gesture>(pick(subject.random()));
-    const Touch back = random_back_button(subject);
+    const hal::TouchSensor back = random_back_button(subject);
     result.tried += (result.attempts++ ? "+" : "") + std::string(gesture_name(gesture));
     begin_gesture(arena, gesture, searching_ball(subject), back);
     const bool during = watch(arena, gesture_duration_s(gesture), responded);
@@ -167,7 +167,7 @@ class Trainer {
     const bool slip = slips(subject_.random());
     result_.slips += slip ? 1 : 0;
     const Gesture us = slip ? plan_.confusable[i] : plan_.us[i];
-    const Touch button = plan_.button[i];
+    const hal::TouchSensor button = plan_.button[i];
     // A US on the back (the natural set's finding-US sit) lands on the same button.
     arena_.press(button);
     arena_.wait(subject_.lead_s());
@@ -181,7 +181,7 @@ class Trainer {
   bool probe(std::size_t i) {
     ++result_.probes;
     arena_.wait(subject_.think_s());
-    const std::string wanted = actions::action_name(kTaskActions[i]);
+    const std::string wanted = actions::action_name(actions::kBrainActions[i]);
     bool right = false, wrong = false;
     const auto look = [&](const Observation& o) {
       if (!o.brain_stepped || o.selected < 0) return false;

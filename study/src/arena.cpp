@@ -2,13 +2,8 @@
 
 namespace klopfdog::study {
 
-const char* touch_name(Touch touch) {
-  static const char* const names[] = {"head", "back_front", "back_middle", "back_rear", "chin"};
-  return names[static_cast<int>(touch)];
-}
-
 void Arena::release_hands() {
-  for (int t = 0; t < kTouchCount; ++t) release(static_cast<Touch>(t));
+  for (int t = 0; t < hal::kTouchSensorCount; ++t) release(static_cast<hal::TouchSensor>(t));
   remove_hand();
   hide_ball();
 }

@@ -8,7 +8,7 @@
 
 #include "klopfdog/study/trial_table.hpp"
 
-namespace klopfdog::tools {
+namespace klopfdog::study {
 
 struct OutputPaths {
   std::string csv, report, fig8, table2;
@@ -35,4 +35,4 @@ class ProgressBar {
   double started_;
 };
 
-}  // namespace klopfdog::tools
+}  // namespace klopfdog::study

@@ -24,9 +24,10 @@ struct FindingResult {
 FindingResult find_us(Subject& subject, Arena& arena, actions::Action wanted);
 
 // How a subject means to train the dog: which button gets which action, and
-// which US they give for it (rows follow kTaskActions).
+// which US they give for it (rows follow actions::kBrainActions).
 struct TrainingPlan {
-  std::array<Touch, 3> button{Touch::kBackFront, Touch::kBackMiddle, Touch::kBackRear};
+  std::array<hal::TouchSensor, 3> button{hal::TouchSensor::kBackFront, hal::TouchSensor::kBackMiddle,
+                                         hal::TouchSensor::kBackRear};
   std::array<Gesture, 3> us{};          // the US they give while pairing
   std::array<Gesture, 3> confusable{};  // the other set's US, which a slip gives instead
   bool trust_any_response = false;      // a careless trainer: any response counts as "works"

@@ -22,8 +22,8 @@ Gesture gesture_for_stimulus(const std::string& stimulus) {
 }
 
 int task_action_index(actions::Action action) {
-  for (std::size_t i = 0; i < kTaskActions.size(); ++i) {
-    if (kTaskActions[i] == action) return static_cast<int>(i);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(actions::kBrainActionCount); ++i) {
+    if (actions::kBrainActions[i] == action) return static_cast<int>(i);
   }
   return -1;
 }

@@ -1,4 +1,4 @@
-#include "outputs.hpp"
+#include "klopfdog/study/outputs.hpp"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 
 #include "klopfdog/study/report.hpp"
 
-namespace klopfdog::tools {
+namespace klopfdog::study {
 
 namespace {
 
@@ -89,4 +89,4 @@ void ProgressBar::finish() {
   if (terminal_) std::fputs("\n", stderr);
 }
 
-}  // namespace klopfdog::tools
+}  // namespace klopfdog::study

@@ -1,9 +1,9 @@
-// A trial over the LCM bridge: the simulated body runs here, as the body process
-// runs it in lockstep, and the brain is a real `klopfdog brain` process started for
-// the trial with the trial's configuration. Every sensor frame goes out on
-// SENSOR_FRAME; the next frame waits for the brain's ack, by which time its command
-// and its state have arrived (docs/channels.md). Because the brain's time is the
-// frames' utime only, a trial gives exactly the rows an in-process SimArena gives.
+// A trial over the LCM bridge: the simulated body runs here in the one body loop
+// (bridge::BodyLoop, in lockstep, watchdog and all, as `klopfdog body` runs it), and
+// the brain is a real `klopfdog brain` process started for the trial with the trial's
+// configuration. Each update waits for the brain's ack, by which time its command and
+// its state have arrived (docs/channels.md). Because the brain's time is the updates'
+// utime only, a trial gives exactly the rows an in-process SimArena gives.
 #pragma once
 
 #include <sys/types.h>
@@ -33,8 +33,8 @@ class BridgeArena final : public Arena {
   explicit BridgeArena(const BridgeArenaConfig& config);  // starts the brain; throws std::runtime_error
   ~BridgeArena() override;                                // stops it
 
-  void press(Touch touch) override;
-  void release(Touch touch) override;
+  void press(hal::TouchSensor touch) override;
+  void release(hal::TouchSensor touch) override;
   void hold_hand_at_chest() override;
   void remove_hand() override;
   void show_ball(const BallPlacement& placement) override;
@@ -46,10 +46,17 @@ class BridgeArena final : public Arena {
   double activity(int neuron) const override;
   double net_weight(int neuron, int input) const override;
   double brain_input(int input) const override;
+  // A set swap over LCM is the study brain's (BRAIN_SELECT), not this arena's.
+  void install_brain(const core::BrainConfig& brain) override;
+  bool record(ChannelRecorder*) override { return false; }  // lcm-logger records the wire
 
  private:
   struct Parts;
   std::unique_ptr<Parts> parts_;
 };
+
+// The simulated dog for a study's trials: in process (SimArena) when `brain_program` is
+// empty, else with each trial's brain a `brain_program` process over LCM (BridgeArena).
+ArenaFactory simulated_dog(const std::string& brain_program = "", const std::string& lcm_url = "");
 
 }  // namespace klopfdog::study

@@ -10,31 +10,20 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <stdexcept>
 
-#include "klopfdog/bridge/body_link.hpp"
+#include <yaml-cpp/yaml.h>
+
+#include "klopfdog/bridge/body_loop.hpp"
 #include "klopfdog/bridge/transport.hpp"
 #include "klopfdog/sim/sim_body.hpp"
+#include "klopfdog/study/sim_arena.hpp"
 
 namespace klopfdog::study {
 
 namespace {
 
 constexpr auto kAckTimeout = std::chrono::milliseconds(5000);
-
-std::string exact(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
-sim::TouchSensor sensor_of(Touch touch) {
-  static const sim::TouchSensor sensors[] = {sim::TouchSensor::kHead, sim::TouchSensor::kBackFront,
-                                             sim::TouchSensor::kBackMiddle, sim::TouchSensor::kBackRear,
-                                             sim::TouchSensor::kChin};
-  return sensors[static_cast<int>(touch)];
-}
 
 // The brain's own output goes to `log_path`: it says why, should it fail.
 pid_t start_brain(const BridgeArenaConfig& config, const std::string& yaml_path,
@@ -59,31 +48,38 @@ pid_t start_brain(const BridgeArenaConfig& config, const std::string& yaml_path,
 
 }  // namespace
 
+// 17 significant digits: every double reads back as itself.
 std::string brain_config_yaml(const core::BrainConfig& b) {
-  std::ostringstream out;
-  out << "model: " << core::model_name(b.model) << "\ntau: " << b.tau << "\nc: [";
-  for (std::size_t k = 0; k < b.c.size(); ++k) out << (k ? ", " : "") << exact(b.c[k]);
-  out << "]\nthreshold: " << exact(b.threshold) << "\ninitial_cs_weight: " << exact(b.initial_cs_weight);
-  if (b.model == core::Model::klopf1988) out << "\nneuron_threshold: " << exact(b.neuron_threshold);
-  out << "\nmin_weight: " << exact(b.min_weight) << "\nmax_weight: " << exact(b.max_weight)
-      << "\nperiod_ms: " << b.period_ms << "\ninputs: [";
-  for (std::size_t i = 0; i < b.inputs.size(); ++i) out << (i ? ", " : "") << b.inputs[i];
-  out << "]\nneurons:\n";
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap << YAML::Key << "model" << YAML::Value << core::model_name(b.model);
+  out << YAML::Key << "tau" << YAML::Value << b.tau;
+  out << YAML::Key << "c" << YAML::Value << YAML::Flow << b.c;
+  out << YAML::Key << "threshold" << YAML::Value << b.threshold;
+  out << YAML::Key << "initial_cs_weight" << YAML::Value << b.initial_cs_weight;
+  if (b.model == core::Model::klopf1988)
+    out << YAML::Key << "neuron_threshold" << YAML::Value << b.neuron_threshold;
+  out << YAML::Key << "min_weight" << YAML::Value << b.min_weight;
+  out << YAML::Key << "max_weight" << YAML::Value << b.max_weight;
+  out << YAML::Key << "period_ms" << YAML::Value << b.period_ms;
+  out << YAML::Key << "inputs" << YAML::Value << YAML::Flow << b.inputs;
+  out << YAML::Key << "neurons" << YAML::Value << YAML::BeginSeq;
   for (const auto& n : b.neurons) {
-    out << "  - {action: " << n.action << ", us: " << n.us << ", us_weight: " << exact(n.us_weight) << "}\n";
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "action" << YAML::Value << n.action << YAML::Key
+        << "us" << YAML::Value << n.us << YAML::Key << "us_weight" << YAML::Value << n.us_weight
+        << YAML::EndMap;
   }
-  return out.str();
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 struct BridgeArena::Parts {
   explicit Parts(const BridgeArenaConfig& c)
       : config(c),
         body(body_config(c)),
-        deriver(hal::Calibration{}),
         channels(c.dog),
         transport(bridge::resolve_lcm_url(c.lcm_url)),
-        link(transport, channels,
-             {[this](const lcmt_action_command& m) { body.command(bridge::action_of(m)); }, {}}),
+        loop(body, transport, channels, hal::Calibration{}, bridge::Pace::kLockstep, {}),
         states(&transport, channels.brain_state, [this](const lcmt_brain_state& s) { on_state(s); }) {
     for (const auto& n : c.brain.neurons) actions.push_back(n.action);
     inputs.assign(c.brain.inputs.size(), 0.0);
@@ -111,24 +107,34 @@ struct BridgeArena::Parts {
 
   void wait_for_brain() {
     const auto until = std::chrono::steady_clock::now() + kAckTimeout;
-    while (!link.brain_heard() && std::chrono::steady_clock::now() < until) transport.handle(20);
-    if (!link.brain_heard()) {
+    while (!loop.link().brain_heard() && std::chrono::steady_clock::now() < until) transport.handle(20);
+    if (!loop.link().brain_heard()) {
       std::ifstream log(log_path);
       const std::string said((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
       throw std::runtime_error("the brain (" + config.brain_program + ") was never heard: " + said);
     }
   }
 
+  // The ground truth the study asks of the dog.
+  void observe() {
+    const auto truth = body.ground_truth();
+    auto& o = observation;
+    o.time_s = truth.time_s - start_time_s;
+    o.x_m = truth.torso.position.x;
+    o.y_m = truth.torso.position.y;
+    o.heading_rad = std::atan2(truth.torso.rotation[3], truth.torso.rotation[0]);
+    o.fallen = body.health() == hal::Health::kFault;
+    o.ball_m = {truth.ball_position.x, truth.ball_position.y, truth.ball_position.z};
+  }
+
   BridgeArenaConfig config;
   sim::SimBody body;
-  hal::StimulusDeriver deriver;
   bridge::Channels channels;
-  bridge::Transport transport;
-  bridge::BodyLink link;
+  bridge::LcmTransport transport;
+  bridge::BodyLoop loop;
   bridge::Inbox<lcmt_brain_state> states;
   std::vector<std::string> actions;
   std::vector<double> inputs, activities, weights;
-  hal::SensorFrame frame;
   Observation observation;
   BallPlacement ball;
   bool ball_follows = false;
@@ -144,12 +150,11 @@ BridgeArena::BridgeArena(const BridgeArenaConfig& config) : parts_(std::make_uni
   p.yaml_path = (std::filesystem::path(config.work_dir) / (config.dog + ".yaml")).string();
   p.log_path = (std::filesystem::path(config.work_dir) / (config.dog + ".log")).string();
   std::ofstream(p.yaml_path) << brain_config_yaml(config.brain);
-  p.body.configure();
-  p.body.start();
+  start_simulated_dog(p.body);  // an arena without a running dog cannot be: it throws the reason
   p.start_time_s = p.body.ground_truth().time_s;
   p.brain = start_brain(config, p.yaml_path, p.log_path);
   p.wait_for_brain();
-  advance();
+  p.observe();  // as SimArena: the first update is the first advance()
 }
 
 BridgeArena::~BridgeArena() {
@@ -164,45 +169,46 @@ BridgeArena::~BridgeArena() {
   std::filesystem::remove(p.log_path, ignored);
 }
 
-void BridgeArena::press(Touch t) { parts_->body.trainer().press(sensor_of(t)); }
-void BridgeArena::release(Touch t) { parts_->body.trainer().release(sensor_of(t)); }
+void BridgeArena::press(hal::TouchSensor t) { parts_->body.trainer().press(t); }
+void BridgeArena::release(hal::TouchSensor t) { parts_->body.trainer().release(t); }
 void BridgeArena::hold_hand_at_chest() { parts_->body.trainer().hold_hand_at_chest(); }
 void BridgeArena::remove_hand() { parts_->body.trainer().remove_hand(); }
 void BridgeArena::show_ball(const BallPlacement& b) {
   parts_->ball = b;
   parts_->ball_follows = b.follow;
   parts_->body.trainer().show_ball_in_front(b.ahead_m, b.left_m, b.height_m);
+  parts_->observe();
 }
 void BridgeArena::hide_ball() {
   parts_->ball_follows = false;
   parts_->body.trainer().hide_ball();
+  parts_->observe();
+}
+void BridgeArena::install_brain(const core::BrainConfig&) {
+  throw std::logic_error("a brain over LCM swaps its sets as a study brain, on BRAIN_SELECT");
 }
 
 const Observation& BridgeArena::advance() {
   auto& p = *parts_;
   auto& o = p.observation;
   if (p.ball_follows) p.body.trainer().show_ball_in_front(p.ball.ahead_m, p.ball.left_m, p.ball.height_m);
-  if (!p.body.read_frame(p.frame)) {
+  p.stepped = false;
+  if (!p.loop.step()) {
     o.fallen = p.body.health() == hal::Health::kFault;
     o.time_s += 0.032;
     return o;
   }
-  const auto& stimuli = p.deriver.derive(p.frame);
-  p.stepped = false;
-  p.link.publish_frame(p.frame, stimuli);
   // Lockstep: the ack comes after the step's command and state, so both are in.
-  if (!p.link.wait_for_ack(kAckTimeout)) throw std::runtime_error("the brain did not ack a sensor frame");
+  if (!p.loop.link().wait_for_ack(kAckTimeout))
+    throw std::runtime_error("the brain did not ack a sensor update");
+  const auto& update = p.loop.last_update();
   o.brain_stepped = p.stepped;
   if (p.stepped) o.selected = p.selected;
-  o.stimuli = stimuli;
-  const auto truth = p.body.ground_truth();
-  o.time_s = truth.time_s - p.start_time_s;
-  o.x_m = truth.torso.position.x;
-  o.y_m = truth.torso.position.y;
-  o.heading_rad = std::atan2(truth.torso.rotation[3], truth.torso.rotation[0]);
-  o.posture = p.frame.posture;
-  o.body_action = p.frame.action;
-  o.fallen = p.body.health() == hal::Health::kFault;
+  o.stimuli = p.loop.stimuli();
+  o.utime = update.utime;
+  o.posture = update.posture;
+  o.body_action = update.action;
+  p.observe();
   return o;
 }
 
@@ -214,5 +220,26 @@ double BridgeArena::net_weight(int n, int i) const {
   return parts_->weights[static_cast<std::size_t>(n) * parts_->inputs.size() + static_cast<std::size_t>(i)];
 }
 double BridgeArena::brain_input(int i) const { return parts_->inputs[static_cast<std::size_t>(i)]; }
+
+ArenaFactory simulated_dog(const std::string& brain_program, const std::string& lcm_url) {
+  if (brain_program.empty()) {
+    return
+        [](const core::BrainConfig& brain, std::uint64_t seed, const std::string&) -> std::unique_ptr<Arena> {
+          return std::make_unique<SimArena>(SimArenaConfig{brain, seed, true});
+        };
+  }
+  return [brain_program, lcm_url](const core::BrainConfig& brain, std::uint64_t seed,
+                                  const std::string&) -> std::unique_ptr<Arena> {
+    static int trials = 0;  // per process: the study's workers are processes of their own
+    BridgeArenaConfig bridge;
+    bridge.brain = brain;
+    bridge.seed = seed;
+    bridge.brain_program = brain_program;
+    bridge.dog = "k" + std::to_string(::getpid()) + "-" + std::to_string(++trials);
+    bridge.lcm_url = lcm_url;
+    bridge.work_dir = std::filesystem::temp_directory_path().string();
+    return std::make_unique<BridgeArena>(bridge);
+  };
+}
 
 }  // namespace klopfdog::study

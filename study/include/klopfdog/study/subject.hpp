@@ -34,9 +34,7 @@ const char* gesture_name(Gesture gesture);
 // The gesture that gives a stimulus (ball, head, back, chest, chin); throws for others.
 Gesture gesture_for_stimulus(const std::string& stimulus);
 
-// The actions a subject is asked for, in the task's order.
-inline constexpr std::array<actions::Action, 3> kTaskActions{actions::kForward, actions::kSit,
-                                                             actions::kBackward};
+// The actions a subject is asked for are the brain's, actions::kBrainActions.
 int task_action_index(actions::Action action);  // 0..2, -1 for others
 
 struct SubjectParameters {
@@ -74,7 +72,7 @@ bool set_parameter(SubjectParameters& parameters, const std::string& name, const
 
 // The like-dog prior: how strongly a person who treats the robot as a dog would try
 // each gesture to get each action (docs/study.md: where the numbers come from).
-// Rows follow kTaskActions.
+// Rows follow actions::kBrainActions.
 using GesturePrior = std::array<std::array<double, kGestureCount>, 3>;
 const GesturePrior& like_dog_prior();
 

@@ -6,9 +6,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "klopfdog/study/arena.hpp"
 #include "klopfdog/study/judge.hpp"
 #include "klopfdog/study/subject.hpp"
 #include "klopfdog/study/trial_table.hpp"
@@ -31,9 +33,7 @@ struct StudyConfig {
   std::string version;      // klopfdog's version, recorded in every row
   std::string trace_dir;    // when set, every trial's brain trace goes there as CSV (docs/study.md)
   std::string lcm_log_dir;  // when set, every trial is recorded there as an LCM log (study::SessionLog)
-  std::string
-      brain_program;    // when set, every trial's brain is this `klopfdog brain`, over LCM (BridgeArena)
-  std::string lcm_url;  // for brain_program; empty: the default
+  ArenaFactory arena;       // required
 };
 
 // The order subject `index` trains the sets in: counterbalanced, natural first for

@@ -1,4 +1,4 @@
-#include "experimenter.hpp"
+#include "klopfdog/study/experimenter.hpp"
 
 #include <cctype>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include "klopfdog/robot/actions.hpp"
 #include "klopfdog/study/study_marks.hpp"
 
-namespace klopfdog::tools {
+namespace klopfdog::study {
 
 namespace {
 
@@ -79,7 +79,7 @@ void Experimenter::on_installed(const lcmt_brain_installed& answer) {
            ", " + set_ + " set (" + answer.config + ", US " + answer.us + ") at " + seconds(answer.utime));
 }
 
-void Experimenter::on_frame(const lcmt_sensor_frame& frame) {
+void Experimenter::on_update(const lcmt_sensor_frame& frame) {
   body_utime_ = frame.utime;
   if (!trial_ || trial_->phase != "finding_us" || frame.utime < trial_->started_utime) return;
   actions::Action wanted = actions::kNone;
@@ -114,4 +114,4 @@ std::string Experimenter::status() const {
          seconds(body_utime_ - trial_->started_utime);
 }
 
-}  // namespace klopfdog::tools
+}  // namespace klopfdog::study

@@ -1,0 +1,138 @@
+#include "klopfdog/study/sim_arena.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "klopfdog/bridge/convert.hpp"
+
+namespace klopfdog::study {
+
+namespace {
+
+sim::SimBodyConfig body_config(const SimArenaConfig& config) {
+  sim::SimBodyConfig body;
+  body.world.seed = config.seed;
+  body.camera = config.camera;
+  return body;
+}
+
+}  // namespace
+
+void start_simulated_dog(sim::SimBody& body) {
+  for (auto transition : {&sim::SimBody::configure, &sim::SimBody::start}) {
+    if (const hal::Result result = (body.*transition)(); !result.ok())
+      throw std::runtime_error("the simulated dog did not start: " + result.reason);
+  }
+}
+
+void SimArena::BodySink::stimulus_event(const lcmt_stimulus_event& m) noexcept {
+  if (arena_.recorder_) arena_.recorder_->stimulus_event(m);
+}
+
+void SimArena::BodySink::brain_state(const lcmt_brain_state& m) noexcept {
+  arena_.observation_.selected = m.selected;
+  if (arena_.recorder_) arena_.recorder_->brain_state(m);
+}
+
+void SimArena::BodySink::action_command(const lcmt_action_command& m) noexcept {
+  arena_.body_->command(bridge::action_of(m));
+  if (arena_.recorder_) arena_.recorder_->action_command(m);
+}
+
+SimArena::SimArena(const SimArenaConfig& config)
+    : body_(std::make_unique<sim::SimBody>(body_config(config))),
+      deriver_(hal::Calibration{}),
+      sink_(*this),
+      brain_(config.brain, sink_) {
+  bridge::prepare(update_);
+  name_actions();
+  start_simulated_dog(*body_);  // an arena without a running dog cannot be: it throws the reason
+  start_time_s_ = body_->ground_truth().time_s;
+  observe_truth();  // the first update is the first advance(), so a session log sees every one
+}
+
+SimArena::~SimArena() = default;
+
+void SimArena::name_actions() {
+  action_names_.clear();
+  for (const auto& neuron : brain_.active().config().neurons) action_names_.push_back(neuron.action);
+}
+
+void SimArena::install_brain(const core::BrainConfig& brain) {
+  brain_.install(brain);
+  name_actions();
+  observation_.selected = -1;
+}
+
+bool SimArena::record(ChannelRecorder* recorder) {
+  recorder_ = recorder;
+  return true;
+}
+
+void SimArena::press(hal::TouchSensor touch) { body_->trainer().press(touch); }
+void SimArena::release(hal::TouchSensor touch) { body_->trainer().release(touch); }
+void SimArena::hold_hand_at_chest() { body_->trainer().hold_hand_at_chest(); }
+void SimArena::remove_hand() { body_->trainer().remove_hand(); }
+void SimArena::hide_ball() {
+  ball_follows_ = false;
+  body_->trainer().hide_ball();
+  see_the_ball();
+}
+
+void SimArena::show_ball(const BallPlacement& placement) {
+  ball_ = placement;
+  ball_follows_ = placement.follow;
+  body_->trainer().show_ball_in_front(placement.ahead_m, placement.left_m, placement.height_m);
+  see_the_ball();
+}
+
+// Where the trainer's hand put the ball, for what they record of it.
+void SimArena::see_the_ball() {
+  const auto& at = body_->ground_truth().ball_position;
+  observation_.ball_m = {at.x, at.y, at.z};
+}
+
+double SimArena::activity(int neuron) const { return brain_.active().network().activity(neuron); }
+double SimArena::net_weight(int neuron, int input) const {
+  return brain_.active().network().net_weight(neuron, input);
+}
+double SimArena::brain_input(int input) const {
+  return brain_.active().state().inputs[static_cast<std::size_t>(input)];
+}
+
+// sensors -> HAL -> bridge -> brain -> action, in process.
+const Observation& SimArena::advance() {
+  if (ball_follows_) body_->trainer().show_ball_in_front(ball_.ahead_m, ball_.left_m, ball_.height_m);
+  if (!body_->read_update(sensors_)) {
+    observation_.fallen = body_->health() == hal::Health::kFault;
+    observation_.time_s += 0.032;  // a stopped body still lets the trainer's clock run
+    return observation_;
+  }
+  const auto& stimuli = deriver_.derive(sensors_);
+  bridge::to_message(sensors_, stimuli, update_);
+  if (recorder_) recorder_->sensor_update(update_);
+  brain_.on_update(update_);
+  observation_.brain_stepped = brain_.active().last_frame_stepped();
+  observation_.stimuli = stimuli;
+  observe(sensors_);
+  return observation_;
+}
+
+void SimArena::observe(const hal::SensorUpdate& update) {
+  observation_.utime = update.utime;
+  observation_.posture = update.posture;
+  observation_.body_action = update.action;
+  observe_truth();
+}
+
+void SimArena::observe_truth() {
+  const auto truth = body_->ground_truth();
+  observation_.time_s = truth.time_s - start_time_s_;
+  observation_.x_m = truth.torso.position.x;
+  observation_.y_m = truth.torso.position.y;
+  observation_.heading_rad = std::atan2(truth.torso.rotation[3], truth.torso.rotation[0]);
+  observation_.fallen = body_->health() == hal::Health::kFault;
+  see_the_ball();
+}
+
+}  // namespace klopfdog::study

@@ -1,0 +1,154 @@
+#include "klopfdog/study/session_log.hpp"
+
+#include <lcm/eventlog.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "klopfdog/bridge/channels.hpp"
+#include "klopfdog/bridge/validate.hpp"
+
+namespace klopfdog::study {
+
+namespace {
+
+// One LCM event log, written at PATH.partial until finish() renames it.
+class LogWriter {
+ public:
+  explicit LogWriter(std::string path)
+      : path_(std::move(path)),
+        partial_(path_ + ".partial"),
+        log_(lcm_eventlog_create(partial_.c_str(), "w")) {
+    if (!log_) throw std::runtime_error("cannot write the LCM log " + partial_);
+  }
+  ~LogWriter() {
+    if (log_) lcm_eventlog_destroy(log_);
+  }
+  LogWriter(const LogWriter&) = delete;
+  LogWriter& operator=(const LogWriter&) = delete;
+
+  // False when the event could not be written (counted; finish() reports it).
+  template <typename Message>
+  bool write(const std::string& channel, const Message& message) noexcept {
+    const int size = message.getEncodedSize();
+    if (!log_ || size < 0) return failed();
+    if (buffer_.size() < static_cast<std::size_t>(size)) return failed();  // reserved at the start: see below
+    message.encode(buffer_.data(), 0, size);
+    lcm_eventlog_event_t event{};
+    event.eventnum = next_++;
+    event.timestamp = message.utime;
+    event.channellen = static_cast<int32_t>(channel.size());
+    event.datalen = size;
+    event.channel = const_cast<char*>(channel.c_str());
+    event.data = buffer_.data();
+    return lcm_eventlog_write_event(log_, &event) == 0 || failed();
+  }
+
+  void finish() {
+    if (!log_) return;
+    lcm_eventlog_destroy(log_);
+    log_ = nullptr;
+    if (failures_ > 0) {
+      throw std::runtime_error(std::to_string(failures_) + " messages could not be written to " + partial_ +
+                               " (kept there)");
+    }
+    if (std::rename(partial_.c_str(), path_.c_str()) != 0)
+      throw std::runtime_error("cannot move " + partial_ + " to " + path_);
+  }
+  long long failures() const { return failures_; }
+
+ private:
+  bool failed() {
+    ++failures_;
+    return false;
+  }
+  std::string path_, partial_;
+  lcm_eventlog_t* log_;
+  std::vector<unsigned char> buffer_ = std::vector<unsigned char>(64 * 1024);  // the largest message fits
+  int64_t next_ = 0;
+  long long failures_ = 0;
+};
+
+}  // namespace
+
+struct SessionLog::Parts final : ChannelRecorder {
+  Parts(const std::string& path, const std::string& dog) : channels(dog), log(path) {
+    bridge::prepare(trainer);
+  }
+  void sensor_update(const lcmt_sensor_frame& m) noexcept override { log.write(channels.sensor_frame, m); }
+  void stimulus_event(const lcmt_stimulus_event& m) noexcept override {
+    log.write(channels.stimulus_event, m);
+  }
+  void brain_state(const lcmt_brain_state& m) noexcept override { log.write(channels.brain_state, m); }
+  void action_command(const lcmt_action_command& m) noexcept override {
+    log.write(channels.action_command, m);
+  }
+
+  bridge::Channels channels;
+  LogWriter log;
+  lcmt_trainer_command trainer;
+};
+
+SessionLog::SessionLog(const std::string& path, Arena& arena, const std::string& dog,
+                       const std::string& about)
+    : arena_(arena), parts_(std::make_unique<Parts>(path, dog)) {
+  if (!arena_.record(parts_.get()))
+    throw std::invalid_argument("this arena's messages cannot be recorded here");
+  if (!about.empty()) mark(about);
+}
+
+SessionLog::~SessionLog() { arena_.record(nullptr); }
+
+void SessionLog::finish() {
+  arena_.record(nullptr);
+  parts_->log.finish();
+}
+
+long long SessionLog::failed_writes() const { return parts_->log.failures(); }
+
+void SessionLog::mark(const std::string& note) {
+  auto m = parts_->trainer;
+  m.utime = last_update_utime();
+  m.kind = lcmt_trainer_command::KIND_HAND_AWAY;  // unused here: only the note counts on this channel
+  m.note = note.substr(0, 256);
+  parts_->log.write(parts_->channels.study_trial, m);
+}
+
+void SessionLog::trainer(int kind, const std::string& sensor) {
+  auto& m = parts_->trainer;
+  m.utime = last_update_utime();
+  m.kind = static_cast<int8_t>(kind);
+  m.sensor = sensor;
+  const bool shown = kind == lcmt_trainer_command::KIND_SHOW_BALL;
+  const auto& ball = arena_.observation().ball_m;
+  for (int k = 0; k < 3; ++k) m.ball_position[k] = shown ? ball[static_cast<std::size_t>(k)] : 0.0;
+  parts_->log.write(parts_->channels.trainer_command, m);
+}
+
+void SessionLog::press(hal::TouchSensor t) {
+  arena_.press(t);
+  trainer(lcmt_trainer_command::KIND_PRESS, hal::touch_sensor_name(t));
+}
+void SessionLog::release(hal::TouchSensor t) {
+  arena_.release(t);
+  trainer(lcmt_trainer_command::KIND_RELEASE, hal::touch_sensor_name(t));
+}
+void SessionLog::hold_hand_at_chest() {
+  arena_.hold_hand_at_chest();
+  trainer(lcmt_trainer_command::KIND_HAND_AT_CHEST, "");
+}
+void SessionLog::remove_hand() {
+  arena_.remove_hand();
+  trainer(lcmt_trainer_command::KIND_HAND_AWAY, "");
+}
+void SessionLog::show_ball(const BallPlacement& placement) {
+  arena_.show_ball(placement);
+  trainer(lcmt_trainer_command::KIND_SHOW_BALL, "");
+}
+void SessionLog::hide_ball() {
+  arena_.hide_ball();
+  trainer(lcmt_trainer_command::KIND_HIDE_BALL, "");
+}
+
+}  // namespace klopfdog::study
