@@ -15,6 +15,12 @@ add_library(klopfdog_cli STATIC cli/cli.cpp cli/terminal.cpp)
 target_include_directories(klopfdog_cli PUBLIC cli)
 klopfdog_warnings(klopfdog_cli)
 
+# The robot calibration file's reader, for the commands that take one.
+add_library(klopfdog_calibration_file STATIC calibration/calibration_file.cpp)
+target_include_directories(klopfdog_calibration_file PUBLIC calibration)
+target_link_libraries(klopfdog_calibration_file PUBLIC klopfdog_hal klopfdog_brain_config)
+klopfdog_warnings(klopfdog_calibration_file)
+
 klopfdog_command(protocol protocol/main.cpp)
 target_link_libraries(klopfdog-protocol PRIVATE klopfdog_brain_config klopfdog_cli)
 
@@ -26,13 +32,13 @@ klopfdog_command(calibrate-ball calibrate_ball/main.cpp)
 target_link_libraries(klopfdog-calibrate-ball PRIVATE klopfdog_vision klopfdog_cli)
 
 klopfdog_command(sim sim/main.cpp)
-target_link_libraries(klopfdog-sim PRIVATE klopfdog_sim_body klopfdog_brain_config klopfdog_cli klopfdog::opencv)
+target_link_libraries(klopfdog-sim PRIVATE klopfdog_calibration_file klopfdog_sim_body klopfdog_brain_config klopfdog_cli klopfdog::opencv)
 
 klopfdog_command(brain brain/main.cpp)
 target_link_libraries(klopfdog-brain PRIVATE klopfdog_brain_node klopfdog_brain_config klopfdog_cli)
 
 klopfdog_command(body body/main.cpp body/ers7_backend.cpp)
-target_link_libraries(klopfdog-body PRIVATE klopfdog_bridge klopfdog_sim_body klopfdog_brain_config klopfdog_cli)
+target_link_libraries(klopfdog-body PRIVATE klopfdog_calibration_file klopfdog_bridge klopfdog_sim_body klopfdog_brain_config klopfdog_cli)
 target_link_libraries(klopfdog-body PRIVATE klopfdog_ers7_link)
 
 klopfdog_command(ers7-emulator ers7_emulator/main.cpp)

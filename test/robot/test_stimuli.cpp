@@ -1,6 +1,7 @@
 // Raw frames to stimuli, and the calibration file.
 #include <gtest/gtest.h>
 
+#include "calibration_file.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/robot/stimuli.hpp"
 

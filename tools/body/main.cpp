@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "calibration_file.hpp"
 #include "cli.hpp"
 #include "ers7_backend.hpp"
 #include "klopfdog/bridge/body_loop.hpp"

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration_file.hpp"
 #include "cli.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/robot/stimuli.hpp"

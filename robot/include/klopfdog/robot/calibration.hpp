@@ -37,9 +37,7 @@ struct Calibration {
   BallCalibration ball;
 };
 
-// Reads a calibration file; keys left out keep their defaults. Throws
-// core::ConfigError naming the file, the line and the key.
-Calibration load_calibration(const std::string& path);
-Calibration parse_calibration(const std::string& yaml_text, const std::string& name_for_errors);
+// The calibration file's reader is tools/calibration/calibration_file.hpp: YAML reading
+// is core's (klopfdog_brain_config), and the HAL depends on nothing of core's.
 
 }  // namespace klopfdog::hal

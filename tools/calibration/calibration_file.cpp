@@ -1,4 +1,4 @@
-#include "klopfdog/robot/calibration.hpp"
+#include "calibration_file.hpp"
 
 #include "klopfdog/core/yaml_reader.hpp"
 
