@@ -103,75 +103,102 @@ void save_weights(const Network& network, const BrainConfig& config, const std::
   }
 }
 
-void parse_weights(Network& network, const BrainConfig& config, const std::string& text,
-                   const std::string& name) {
-  const auto fail = [&](int line, const std::string& problem) -> void {
-    throw WeightsError(name + (line > 0 ? ":" + std::to_string(line) : "") + ": " + problem);
-  };
-  const auto end_at = text.rfind("end ");
-  if (end_at == std::string::npos || text.empty() || text.back() != '\n') fail(0, "truncated: no end line");
-  const std::string body = text.substr(0, end_at);
-  char expected[32];
-  std::snprintf(expected, sizeof expected, "%016" PRIx64, fnv1a64(body));
-  if (text.substr(end_at + 4, text.size() - end_at - 5) != expected)
-    fail(0, "corrupt: checksum does not match");
+namespace {
 
-  Eigen::MatrixXd excitatory = Eigen::MatrixXd::Zero(network.neurons(), network.inputs());
-  Eigen::MatrixXd inhibitory = Eigen::MatrixXd::Zero(network.neurons(), network.inputs());
-  Eigen::MatrixXi seen = Eigen::MatrixXi::Zero(network.neurons(), network.inputs());
-  std::istringstream lines(body);
-  std::string line;
-  int number = 0;
-  while (std::getline(lines, line)) {
-    ++number;
-    std::istringstream words(line);
-    std::string tag;
-    words >> tag;
-    std::string rest;
-    std::getline(words, rest);
+// Reads one weights file's text, each problem a WeightsError naming the file and line.
+struct WeightsReader {
+  const std::string& name;
+  const BrainConfig& config;
+  Network& network;
+
+  [[noreturn]] void fail(int line, const std::string& problem) const {
+    throw WeightsError(name + (line > 0 ? ":" + std::to_string(line) : "") + ": " + problem);
+  }
+
+  // The text above the end line, once its checksum matches.
+  std::string checked_body(const std::string& text) const {
+    const auto end_at = text.rfind("end ");
+    if (end_at == std::string::npos || text.empty() || text.back() != '\n') fail(0, "truncated: no end line");
+    std::string body = text.substr(0, end_at);
+    char expected[32];
+    std::snprintf(expected, sizeof expected, "%016" PRIx64, fnv1a64(body));
+    if (text.substr(end_at + 4, text.size() - end_at - 5) != expected)
+      fail(0, "corrupt: checksum does not match");
+    return body;
+  }
+
+  void synapse(int number, const std::string& rest, Eigen::MatrixXd& excitatory, Eigen::MatrixXd& inhibitory,
+               Eigen::MatrixXi& seen) const {
+    std::istringstream fields(rest);
+    std::string action, input, e_text, h_text, extra;
+    fields >> action >> input >> e_text >> h_text;
+    if (h_text.empty() || (fields >> extra))
+      fail(number, "a synapse line holds action, input and two weights");
+    const int j = config.neuron_index(action);
+    const int i = config.input_index(input);
+    if (j < 0 || i < 0 || !network.is_learned(j, i))
+      fail(number, "no learned synapse " + action + " " + input);
+    char* end_e = nullptr;
+    char* end_h = nullptr;
+    excitatory(j, i) = std::strtod(e_text.c_str(), &end_e);
+    inhibitory(j, i) = std::strtod(h_text.c_str(), &end_h);
+    if (*end_e != '\0' || *end_h != '\0') fail(number, "a weight is not a number");
+    seen(j, i) += 1;
+  }
+
+  void header(int number, const std::string& line, const std::string& tag, const std::string& rest) const {
     if (number == 1) {
-      if (line != "klopfdog-weights " + std::to_string(kWeightsFormatVersion)) {
+      if (line != "klopfdog-weights " + std::to_string(kWeightsFormatVersion))
         fail(number, "not a version " + std::to_string(kWeightsFormatVersion) + " klopfdog weights file");
-      }
     } else if (tag == "model") {
       if (rest != std::string(" ") + model_name(config.model)) fail(number, "made for model" + rest);
     } else if (tag == "inputs") {
       if (rest != join(config.inputs)) fail(number, "made for other inputs:" + rest);
     } else if (tag == "actions") {
       if (rest != join(action_names(config))) fail(number, "made for other actions:" + rest);
-    } else if (tag == "synapse") {
-      std::istringstream fields(rest);
-      std::string action, input, e_text, h_text, extra;
-      fields >> action >> input >> e_text >> h_text;
-      if (h_text.empty() || (fields >> extra))
-        fail(number, "a synapse line holds action, input and two weights");
-      const int j = config.neuron_index(action);
-      const int i = config.input_index(input);
-      if (j < 0 || i < 0 || !network.is_learned(j, i))
-        fail(number, "no learned synapse " + action + " " + input);
-      char* end_e = nullptr;
-      char* end_h = nullptr;
-      excitatory(j, i) = std::strtod(e_text.c_str(), &end_e);
-      inhibitory(j, i) = std::strtod(h_text.c_str(), &end_h);
-      if (*end_e != '\0' || *end_h != '\0') fail(number, "a weight is not a number");
-      seen(j, i) += 1;
     } else {
       fail(number, "unexpected line '" + line + "'");
     }
   }
-  for (int j = 0; j < network.neurons(); ++j) {
-    for (int i = 0; i < network.inputs(); ++i) {
-      if (network.is_learned(j, i) && seen(j, i) != 1) {
+
+  // Every learned synapse exactly once.
+  void check_complete(const Eigen::MatrixXi& seen) const {
+    for (int j = 0; j < network.neurons(); ++j) {
+      for (int i = 0; i < network.inputs(); ++i) {
+        if (!network.is_learned(j, i) || seen(j, i) == 1) continue;
         fail(0, "synapse " + config.neurons[static_cast<std::size_t>(j)].action + " " +
                     config.inputs[static_cast<std::size_t>(i)] + " appears " + std::to_string(seen(j, i)) +
                     " times, not once");
       }
     }
   }
+};
+
+}  // namespace
+
+void parse_weights(Network& network, const BrainConfig& config, const std::string& text,
+                   const std::string& name) {
+  const WeightsReader reader{name, config, network};
+  Eigen::MatrixXd excitatory = Eigen::MatrixXd::Zero(network.neurons(), network.inputs());
+  Eigen::MatrixXd inhibitory = Eigen::MatrixXd::Zero(network.neurons(), network.inputs());
+  Eigen::MatrixXi seen = Eigen::MatrixXi::Zero(network.neurons(), network.inputs());
+  std::istringstream lines(reader.checked_body(text));
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    std::istringstream words(line);
+    std::string tag, rest;
+    words >> tag;
+    std::getline(words, rest);
+    if (number > 1 && tag == "synapse")
+      reader.synapse(number, rest, excitatory, inhibitory, seen);
+    else
+      reader.header(number, line, tag, rest);
+  }
+  reader.check_complete(seen);
   try {
     network.set_synapses(excitatory, inhibitory);
   } catch (const std::invalid_argument& problem) {
-    fail(0, problem.what());
+    reader.fail(0, problem.what());
   }
 }
 

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "klopfdog/core/csv.hpp"
+
 namespace klopfdog::study {
 
 namespace {
@@ -21,15 +23,6 @@ std::string clean(std::string text) {
   std::replace(text.begin(), text.end(), ',', ';');
   std::replace(text.begin(), text.end(), '\n', ' ');
   return text;
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
 }
 
 int phase_rank(const std::string& phase) { return phase == "finding_us" ? 0 : 1; }
@@ -56,7 +49,7 @@ std::string format_row(const TrialRow& r) {
 }
 
 TrialRow parse_row(const std::string& line, const std::string& where) {
-  const auto f = split(line);
+  const auto f = core::split_csv_line(line);
   if (static_cast<int>(f.size()) != kColumns) {
     throw TableError(where + ": expected " + std::to_string(kColumns) + " columns, found " +
                      std::to_string(f.size()));

@@ -124,10 +124,10 @@ void read_log(const std::string& log_path, const bridge::Channels& channels, OnF
     const std::string channel(event->channel, static_cast<std::size_t>(event->channellen));
     if (channel == channels.sensor_frame) {
       lcmt_sensor_frame frame;
-      if (frame.decode(event->data, 0, event->datalen) >= 0) on_frame(frame);
+      if (bridge::decode_recorded(event->data, event->datalen, frame)) on_frame(frame);
     } else if (channel == channels.brain_state) {
       lcmt_brain_state s;
-      if (s.decode(event->data, 0, event->datalen) >= 0) on_state(s);
+      if (bridge::decode_recorded(event->data, event->datalen, s)) on_state(s);
     }
     lcm_eventlog_free_event(event);
   }

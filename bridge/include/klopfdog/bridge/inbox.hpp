@@ -80,6 +80,15 @@ Verdict decode_checked(const void* data, std::size_t size, Message& message, con
   return problem ? Verdict::kInvalid : Verdict::kAccepted;
 }
 
+// A recorded message (an LCM log's event) decoded and validated as a live one would be:
+// a hostile message in a log is refused here, never handed to LCM's decode unchecked.
+template <class Message>
+bool decode_recorded(const void* data, std::int32_t size, Message& message) noexcept {
+  const char* problem = nullptr;
+  return size >= 0 &&
+         decode_checked(data, static_cast<std::size_t>(size), message, problem) == Verdict::kAccepted;
+}
+
 template <class Message>
 class Inbox {
  public:

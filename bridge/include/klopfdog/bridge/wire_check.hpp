@@ -129,9 +129,9 @@ inline void walk(const lcmt_trainer_command*, WireWalk& w) noexcept {
 
 inline void walk(const lcmt_heartbeat*, WireWalk& w) noexcept {
   w.skip(8 + 4);
-  w.string();  // process
+  w.string();             // process
   w.skip(1 + 5 * 8 + 1);  // state, four counters and publish_failures, watchdog
-  w.string();  // text
+  w.string();             // text
 }
 
 inline void walk(const lcmt_link_health*, WireWalk& w) noexcept {
