@@ -12,6 +12,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(KLOPFDOG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KLOPFDOG_EIGEN_NO_MALLOC "Make Eigen abort on any allocation inside a no-malloc region" OFF)
+# The sanitizer build leaves out what it would only repeat: the fuzz binaries carry ASan
+# and UBSan of their own, and a benchmark's figures mean nothing under a sanitizer.
+option(KLOPFDOG_FUZZ "Build the libFuzzer targets (clang) and their tests" ON)
+option(KLOPFDOG_BENCHMARKS "Build the benchmarks and their smoke tests" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(KlopfdogBuild)

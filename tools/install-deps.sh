@@ -11,7 +11,7 @@ DEBIAN_PACKAGES=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless libjchart2d-java
   libssl-dev zlib1g-dev clang libclang-rt-14-dev
-  python3 python3-pip python3-matplotlib python3-numpy
+  python3 python3-pip python3-matplotlib python3-numpy python3-scipy
   iproute2
   tmux
 )

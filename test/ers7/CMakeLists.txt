@@ -44,16 +44,18 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/study_fixture.cmake
 # libFuzzer on the protocol decoder (test/fuzz/libfuzzer.cmake: built by clang apart
 # from the build's own compiler, or a test that fails saying what to install); ctest
 # runs it for 5 s (docs/protocol.md has the long run).
-include(${PROJECT_SOURCE_DIR}/test/fuzz/libfuzzer.cmake)
-klopfdog_fuzz_test(fuzz_protocol_decoder
-  TEST ers7.fuzz_protocol_decoder
-  STD c++17
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_protocol_decoder.cpp ${protocol_sources}
-          ${PROJECT_SOURCE_DIR}/robot/openr/link_config.cpp
-  FLAGS -I${PROJECT_SOURCE_DIR}/robot/protocol -I${PROJECT_SOURCE_DIR}/robot/openr -I${PROJECT_SOURCE_DIR}/robot/include
-  SECONDS 5
-  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds
-  LABELS ers7 fuzz)
+if(KLOPFDOG_FUZZ)
+  include(${PROJECT_SOURCE_DIR}/test/fuzz/libfuzzer.cmake)
+  klopfdog_fuzz_test(fuzz_protocol_decoder
+    TEST ers7.fuzz_protocol_decoder
+    STD c++17
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_protocol_decoder.cpp ${protocol_sources}
+            ${PROJECT_SOURCE_DIR}/robot/openr/link_config.cpp
+    FLAGS -I${PROJECT_SOURCE_DIR}/robot/protocol -I${PROJECT_SOURCE_DIR}/robot/openr -I${PROJECT_SOURCE_DIR}/robot/include
+    SECONDS 5
+    SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds
+    LABELS ers7 fuzz)
+endif()
 
 # Allocation counting replaces malloc and operator new, so it is a binary of its own.
 klopfdog_gtest(test_ers7_link_no_allocation

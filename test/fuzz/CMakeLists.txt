@@ -16,10 +16,16 @@ set(core_sources
   ${src}/core/config/config_file.cpp ${src}/core/config/study_sets_file.cpp ${src}/core/config/yaml_reader.cpp)
 set(core_flags -I${src}/core/include -I${CMAKE_CURRENT_SOURCE_DIR} ${eigen_includes}
                -DKLOPFDOG_CONFIG_DIR="${src}/config")
+klopfdog_fuzz_objects(core_objects
+  DIR ${CMAKE_CURRENT_BINARY_DIR}/core_objects
+  SOURCES ${core_sources}
+  FLAGS ${core_flags}
+  DEPENDS ${fuzz_headers})
 foreach(reader brain_config study_sets protocol_csv weights_file)
   klopfdog_fuzz_test(fuzz_${reader}
     TEST fuzz.${reader}
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${reader}.cpp ${core_sources}
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${reader}.cpp
+    OBJECTS ${core_objects}
     FLAGS ${core_flags}
     LINK -lyaml-cpp
     DEPENDS ${fuzz_headers}

@@ -29,13 +29,44 @@ if(KLOPFDOG_FUZZ_PROBLEM)
   message(WARNING "${KLOPFDOG_FUZZ_PROBLEM}; every fuzz test fails until then")
 endif()
 
+# klopfdog_fuzz_objects(VAR DIR dir SOURCES files... [STD c++20] [FLAGS flags...] [DEPENDS files or targets...])
+# compiles each source once, instrumented as the fuzz binaries are, into DIR and sets VAR
+# to the objects: the readers several fuzz binaries share are compiled once, not once per
+# binary (one clang run per file, so the build runs them in parallel).
+function(klopfdog_fuzz_objects var)
+  cmake_parse_arguments(ARG "" "DIR;STD" "SOURCES;FLAGS;DEPENDS" ${ARGN})
+  if(NOT ARG_STD)
+    set(ARG_STD c++20)
+  endif()
+  set(objects "")
+  if(KLOPFDOG_FUZZ_PROBLEM)
+    set(${var} "" PARENT_SCOPE)
+    return()
+  endif()
+  file(MAKE_DIRECTORY ${ARG_DIR})
+  foreach(source IN LISTS ARG_SOURCES)
+    get_filename_component(stem ${source} NAME_WE)
+    set(object ${ARG_DIR}/${stem}.o)
+    add_custom_command(
+      OUTPUT ${object}
+      COMMAND ${KLOPFDOG_CLANGXX} -std=${ARG_STD} -g -O1 -fsanitize=fuzzer-no-link,address,undefined
+              -fno-sanitize-recover=all -Wall -Wextra -Werror ${ARG_FLAGS} -c ${source} -o ${object}
+      DEPENDS ${source} ${ARG_DEPENDS}
+      COMMENT "clang++ -fsanitize=fuzzer-no-link: ${stem}"
+      COMMAND_EXPAND_LISTS VERBATIM)
+    list(APPEND objects ${object})
+  endforeach()
+  set(${var} ${objects} PARENT_SCOPE)
+endfunction()
+
 # klopfdog_fuzz_test(NAME TEST test_name SOURCES files... SECONDS n SEEDS dir
-#                    [STD c++20] [FLAGS compile flags...] [LINK link flags...] [DEPENDS files or targets...]
-#                    [LABELS labels...])
-# builds bin/NAME and adds the test TEST: NAME on its seeds and a corpus of its own
-# in the build tree for SECONDS, with libFuzzer's statistics (exec/s) in the log.
+#                    [STD c++20] [FLAGS compile flags...] [OBJECTS objects...] [LINK link flags...]
+#                    [DEPENDS files or targets...] [LABELS labels...])
+# builds bin/NAME from SOURCES and the OBJECTS of klopfdog_fuzz_objects and adds the test
+# TEST: NAME on its seeds and a corpus of its own in the build tree for SECONDS, with
+# libFuzzer's statistics (exec/s) in the log.
 function(klopfdog_fuzz_test name)
-  cmake_parse_arguments(ARG "" "TEST;SECONDS;SEEDS;STD" "SOURCES;FLAGS;LINK;DEPENDS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TEST;SECONDS;SEEDS;STD" "SOURCES;FLAGS;OBJECTS;LINK;DEPENDS;LABELS" ${ARGN})
   if(NOT ARG_STD)
     set(ARG_STD c++20)
   endif()
@@ -48,8 +79,9 @@ function(klopfdog_fuzz_test name)
   add_custom_command(
     OUTPUT ${binary}
     COMMAND ${KLOPFDOG_CLANGXX} -std=${ARG_STD} -g -O1 -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=all -Wall -Wextra -Werror ${ARG_FLAGS} ${ARG_SOURCES} ${ARG_LINK} -o ${binary}
-    DEPENDS ${ARG_SOURCES} ${ARG_DEPENDS}
+            -fno-sanitize-recover=all -Wall -Wextra -Werror ${ARG_FLAGS} ${ARG_SOURCES} ${ARG_OBJECTS} ${ARG_LINK}
+            -o ${binary}
+    DEPENDS ${ARG_SOURCES} ${ARG_OBJECTS} ${ARG_DEPENDS}
     COMMENT "clang++ -fsanitize=fuzzer: ${name}"
     COMMAND_EXPAND_LISTS VERBATIM)
   add_custom_target(${name} ALL DEPENDS ${binary})
