@@ -29,7 +29,10 @@ Network::Network(const BrainConfig& config)
   validate(config);
   c_ = Eigen::Map<const Eigen::VectorXd>(config.c.data(), tau_);
   us_of_.resize(neurons_);
-  excitatory_ = Eigen::MatrixXd::Constant(neurons_, inputs_, config.initial_cs_weight);
+  // The paper's single synapse starts at 0, so a learned input adds nothing to a
+  // neuron until it has preceded that neuron's own rise (docs/learning.md, change 5).
+  excitatory_ =
+      Eigen::MatrixXd::Constant(neurons_, inputs_, has_inhibitory() ? config.initial_cs_weight : 0.0);
   inhibitory_ =
       Eigen::MatrixXd::Constant(neurons_, inputs_, has_inhibitory() ? -config.initial_cs_weight : 0.0);
   for (int j = 0; j < neurons_; ++j) {
@@ -40,6 +43,7 @@ Network::Network(const BrainConfig& config)
   }
   net_ = excitatory_ + inhibitory_;
   stimulus_.resize(inputs_);
+  previous_stimulus_.resize(inputs_);
   stimulus_change_.resize(inputs_);
   activity_.resize(neurons_);
   previous_activity_.resize(neurons_);
@@ -52,6 +56,7 @@ Network::Network(const BrainConfig& config)
 
 void Network::reset_history() noexcept {
   stimulus_.setZero();
+  previous_stimulus_.setZero();
   stimulus_change_.setZero();
   activity_.setZero();
   previous_activity_.setZero();
@@ -83,6 +88,7 @@ void Network::sense(std::span<const double> stimuli) noexcept {
     const auto index = static_cast<Eigen::Index>(i);
     const double change = value - stimulus_(index);
     const double seen = onsets_only ? std::max(change, 0.0) : change;
+    previous_stimulus_(index) = stimulus_(index);
     stimulus_(index) = value;
     stimulus_change_(index) = seen;
     any_change = any_change || seen != 0.0;
@@ -90,16 +96,28 @@ void Network::sense(std::span<const double> stimuli) noexcept {
   any_change_now_ = any_change;
 }
 
+// The paper's rule compares m(t) with the previous inputs under the present
+// weights (docs/learning.md, change 6): last step's weight change, applied now,
+// changed m with every input held, and counting that as a change in activity would
+// let a weight feed on its own change.
 void Network::compute_activities() noexcept {
-  previous_activity_ = activity_;
+  if (model_ == Model::paper) {
+    weigh(previous_stimulus_, previous_activity_);
+  } else {
+    previous_activity_ = activity_;
+  }
+  weigh(stimulus_, activity_);
+}
+
+void Network::weigh(const Eigen::VectorXd& stimuli, Eigen::VectorXd& activities) const noexcept {
   const double* net = net_.data();  // column-major, neurons x inputs
-  const double* stimulus = stimulus_.data();
+  const double* stimulus = stimuli.data();
   const int neurons = neurons_;
   const int inputs = inputs_;
   for (int j = 0; j < neurons; ++j) {
     double sum = -neuron_threshold_;
     for (int i = 0; i < inputs; ++i) sum += net[i * neurons + j] * stimulus[i];
-    activity_(j) = std::clamp(sum, 0.0, 1.0);
+    activities(j) = std::clamp(sum, 0.0, 1.0);
   }
 }
 
@@ -213,9 +231,9 @@ void Network::set_synapses(const Eigen::MatrixXd& excitatory, const Eigen::Matri
 
 std::size_t Network::state_bytes() const noexcept {
   const auto doubles = c_.size() + excitatory_.size() + inhibitory_.size() + net_.size() + stimulus_.size() +
-                       stimulus_change_.size() + activity_.size() + previous_activity_.size() +
-                       change_history_.size() + excitatory_history_.size() + inhibitory_history_.size() +
-                       last_change_step_.size();
+                       previous_stimulus_.size() + stimulus_change_.size() + activity_.size() +
+                       previous_activity_.size() + change_history_.size() + excitatory_history_.size() +
+                       inhibitory_history_.size() + last_change_step_.size();
   return sizeof(Network) + static_cast<std::size_t>(doubles) * sizeof(double) +
          static_cast<std::size_t>(us_of_.size()) * sizeof(int);
 }

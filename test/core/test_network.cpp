@@ -41,21 +41,40 @@ TEST(Klopf1988, HandComputedSteps) {
   EXPECT_NEAR(net.inhibitory(0, 0), -0.1 - 0.2 * 2 * 0.1, 1e-15);
 }
 
-// The paper's equations: one signed synapse, signed input changes.
+// The paper's equations: one signed synapse starting at 0, signed input changes.
 TEST(Paper, HandComputedSteps) {
   Network net(two_input_brain(Model::paper));
-  EXPECT_DOUBLE_EQ(net.net_weight(0, 0), 0.1);
+  EXPECT_DOUBLE_EQ(net.net_weight(0, 0), 0.0);  // change 5: a learned weight starts at 0
   step(net, 0, 0);
-  step(net, 1, 0);  // m = 0.1
-  EXPECT_NEAR(net.activity(0), 0.1, 1e-15);
-  step(net, 1, 1);  // m = 1 (bounded), dm = 0.9: w = 0.1 + 0.9 * 2 * 0.1 * 1
-  const double w1 = 0.1 + 0.9 * 2.0 * 0.1;
+  step(net, 1, 0);  // m = 0: the CS adds nothing yet
+  EXPECT_NEAR(net.activity(0), 0.0, 1e-15);
+  step(net, 1, 1);  // m = 1, dm = 1: w = 0 + 1 * c1 * 0.1 (|w| floored) * 1
+  const double w1 = 1.0 * 2.0 * 0.1;
   EXPECT_NEAR(net.net_weight(0, 0), w1, 1e-15);
   step(net, 1, 1);
   step(net, 0, 0);  // dm = -1: the CS offset happens at this step (k = 0), so nothing is learned
   EXPECT_NEAR(net.net_weight(0, 0), w1, 1e-15);
   step(net, 1, 0);  // dm = +w1, one step after the CS offset (ds = -1): w falls by w1 * 2 * w1
+  EXPECT_NEAR(net.activity(0), w1, 1e-15);
   EXPECT_NEAR(net.net_weight(0, 0), w1 - w1 * 2.0 * w1, 1e-15);
+}
+
+// Change 6: with every input held, last step's weight change moves m, but that
+// is not a change the inputs made, so nothing more is learned.
+TEST(Paper, AWeightChangeAloneTeachesNothing) {
+  auto config = two_input_brain(Model::paper);
+  config.neurons[0].us_weight = 0.5;  // the US alone leaves room for the CS to raise m
+  Network net(config);
+  step(net, 0, 0);
+  step(net, 1, 0);
+  step(net, 1, 1);  // dm = 0.5, the CS onset 1 step back: w = 0 + 0.5 * c1 * 0.1 * 1
+  const double w1 = 0.5 * 2.0 * 0.1;
+  EXPECT_NEAR(net.net_weight(0, 0), w1, 1e-15);
+  for (int held = 0; held < 4; ++held) {
+    step(net, 1, 1);  // m rises by w1 at the first of these steps, within tau of the CS onset
+    EXPECT_NEAR(net.activity(0), 0.5 + w1, 1e-15);
+    EXPECT_EQ(net.net_weight(0, 0), w1) << "held step " << held;
+  }
 }
 
 TEST(Paper, ZeroWeightStillLearns) {

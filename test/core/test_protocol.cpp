@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "brain_fixtures.hpp"
 #include "klopfdog/core/csv.hpp"
@@ -71,4 +73,67 @@ TEST(Protocol, TraceHasOneColumnPerActivityAndLearnedWeight) {
             "0,0,0,\n"
             "1,0,0,\n"
             "2,1,0.20000000000000004,A\n");
+}
+
+namespace {
+// The training a person gives, as `klopfdog protocol` runs it (one brain step a
+// row): five rounds of the three back buttons, each with its own US, the US two
+// steps after the button, both held 10 steps; then one button alone.
+struct Binding {
+  const char *button, *us, *action;
+};
+constexpr Binding kBindings[] = {
+    {"back_front", "ball", "forward"}, {"back_middle", "chin", "sit"}, {"back_rear", "chest", "backward"}};
+constexpr int kRounds = 5;
+constexpr int kProbeRows = 10;
+
+std::string person_training(bool in_turns, const char* probe) {
+  const std::vector<std::string> columns{"ball",      "head",  "back_front", "back_middle",
+                                         "back_rear", "chest", "chin"};
+  std::string csv = "step";
+  for (const auto& column : columns) csv += "," + column;
+  csv += "\n";
+  int step = 0;
+  auto row = [&](const char* a, const char* b) {
+    csv += std::to_string(step++);
+    for (const auto& column : columns) csv += (column == a || column == b) ? ",1" : ",0";
+    csv += "\n";
+  };
+  for (int i = 0; i < 5; ++i) row("", "");
+  for (int n = 0; n < 3 * kRounds; ++n) {
+    const Binding& binding = kBindings[in_turns ? n % 3 : n / kRounds];
+    for (int i = 0; i < 12; ++i) row(binding.button, i >= 2 ? binding.us : "");
+    for (int i = 0; i < 20; ++i) row("", "");
+  }
+  for (int i = 0; i < kProbeRows; ++i) row(probe, "");
+  return csv;
+}
+
+// The action column of the last `rows` rows of a trace.
+std::vector<std::string> last_actions(const std::string& trace, int rows) {
+  std::vector<std::string> actions;
+  std::istringstream in(trace);
+  for (std::string line; std::getline(in, line);) actions.push_back(line.substr(line.rfind(',') + 1));
+  return {actions.end() - rows, actions.end()};
+}
+}  // namespace
+
+TEST(Protocol, ThreeButtonsTrainedTogetherEachSelectsOnlyItsOwnAction) {
+  for (Model model : {Model::klopf1988, Model::paper}) {
+    const auto config = klopfdog::test::natural_training_brain(model);
+    for (bool in_turns : {true, false}) {
+      for (const auto& binding : kBindings) {
+        std::istringstream in(person_training(in_turns, binding.button));
+        const auto protocol = klopfdog::core::read_protocol(in, config, "training.csv");
+        klopfdog::core::Network network(config);
+        std::ostringstream trace;
+        klopfdog::core::run_protocol(protocol, network, config, trace);
+        for (const auto& action : last_actions(trace.str(), kProbeRows)) {
+          EXPECT_EQ(action, binding.action)
+              << model_name(model) << (in_turns ? ", in turns: " : ", one after another: ") << binding.button
+              << " alone";
+        }
+      }
+    }
+  }
 }

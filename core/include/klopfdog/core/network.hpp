@@ -53,6 +53,7 @@ class Network {
  private:
   void sense(std::span<const double> stimuli) noexcept;
   void compute_activities() noexcept;
+  void weigh(const Eigen::VectorXd& stimuli, Eigen::VectorXd& activities) const noexcept;
   void select_action() noexcept;
   void learn() noexcept;
   double eligibility(const Eigen::MatrixXd& magnitude_history, int neuron, int input) const noexcept;
@@ -72,15 +73,16 @@ class Network {
   long long steps_ = 0;
   int selected_ = kNoAction;
 
-  Eigen::VectorXd c_;                // c_k, k = 1..tau, stored at k-1
-  Eigen::VectorXi us_of_;            // the US input of each neuron
-  Eigen::MatrixXd excitatory_;       // neurons x inputs; the fixed US weight lives here
-  Eigen::MatrixXd inhibitory_;       // neurons x inputs; zero for the paper model
-  Eigen::MatrixXd net_;              // excitatory + inhibitory, kept in step with them
-  Eigen::VectorXd stimulus_;         // s(t)
-  Eigen::VectorXd stimulus_change_;  // the change the learning rule sees at t
-  Eigen::VectorXd activity_;         // m(t)
-  Eigen::VectorXd previous_activity_;
+  Eigen::VectorXd c_;                  // c_k, k = 1..tau, stored at k-1
+  Eigen::VectorXi us_of_;              // the US input of each neuron
+  Eigen::MatrixXd excitatory_;         // neurons x inputs; the fixed US weight lives here
+  Eigen::MatrixXd inhibitory_;         // neurons x inputs; zero for the paper model
+  Eigen::MatrixXd net_;                // excitatory + inhibitory, kept in step with them
+  Eigen::VectorXd stimulus_;           // s(t)
+  Eigen::VectorXd previous_stimulus_;  // s(t-1)
+  Eigen::VectorXd stimulus_change_;    // the change the learning rule sees at t
+  Eigen::VectorXd activity_;           // m(t)
+  Eigen::VectorXd previous_activity_;  // what the learning rule compares m(t) with
   // Ring buffers over the last tau steps; slot (head_ - k) mod tau holds step t-k.
   // A history column holds every neuron's |w| for one (slot, input).
   Eigen::MatrixXd change_history_;                                // inputs x tau
