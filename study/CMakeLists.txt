@@ -4,21 +4,22 @@
 # arenas below (study/sim) bring in the simulated dog, for `experiment` and `teach`.
 # `study-report` and `study-console` link klopfdog_study alone: no ODE, no OSMesa.
 # The study's plots (and plot-brain's) need
-# matplotlib; Debian's /usr/bin/python3 has it (python3-matplotlib), while a python3 found
-# first on PATH (pyenv, a venv) often does not, so take the first that imports it.
+# matplotlib, its statistics SciPy; Debian's /usr/bin/python3 has both (python3-matplotlib,
+# python3-scipy), while a python3 found first on PATH (pyenv, a venv) often does not, so
+# take the first that imports them.
 find_program(KLOPFDOG_PATH_PYTHON3 python3)
 set(KLOPFDOG_PLOT_PYTHON "")
 foreach(candidate /usr/bin/python3 ${KLOPFDOG_PATH_PYTHON3})
   if(NOT KLOPFDOG_PLOT_PYTHON AND EXISTS ${candidate})
-    execute_process(COMMAND ${candidate} -c "import matplotlib" RESULT_VARIABLE no_matplotlib OUTPUT_QUIET ERROR_QUIET)
-    if(no_matplotlib EQUAL 0)
+    execute_process(COMMAND ${candidate} -c "import matplotlib, scipy.special, scipy.stats" RESULT_VARIABLE no_plot_modules OUTPUT_QUIET ERROR_QUIET)
+    if(no_plot_modules EQUAL 0)
       set(KLOPFDOG_PLOT_PYTHON ${candidate})
     endif()
   endif()
 endforeach()
-set(KLOPFDOG_PLOT_PYTHON "${KLOPFDOG_PLOT_PYTHON}" CACHE INTERNAL "a python3 with matplotlib, for the study's plots")
+set(KLOPFDOG_PLOT_PYTHON "${KLOPFDOG_PLOT_PYTHON}" CACHE INTERNAL "a python3 with matplotlib and SciPy, for the study's plots and statistics")
 if(NOT KLOPFDOG_PLOT_PYTHON)
-  message(WARNING "no python3 with matplotlib: klopfdog experiment cannot draw plots (install python3-matplotlib)")
+  message(WARNING "no python3 with matplotlib and SciPy: klopfdog experiment cannot draw plots (install python3-matplotlib python3-scipy)")
 endif()
 
 add_library(klopfdog_study STATIC

@@ -1,81 +1,25 @@
 #!/usr/bin/python3
-"""Plots for klopfdog's study (docs/study.md), drawn with matplotlib.
+"""Plots and statistics for klopfdog's study (docs/study.md), with matplotlib and SciPy.
 
-  plots.py study TRIALS.csv DIR   Fig. 8 and Table 2 analogues -> DIR/fig8.png, DIR/table2.png,
-                                  and DIR/figures.json with every plotted value
-  plots.py brain TRACE.csv OUT.png  brain state over time: stimuli, activities, weights, actions
+  plots.py study TRIALS.csv DIR [--power [--power-resamples N]]
+      Fig. 8 and Table 2 analogues with their statistics -> DIR/fig8.png, DIR/fig8_km.png,
+      DIR/table2.png (and DIR/power.png with --power), DIR/figures.json with every plotted
+      and computed value; the report's statistics sections as Markdown on stdout, each
+      after a line `@@ NAME` (fig8, table2, power, methods). --power-resamples (default
+      1000) lets a test draw fewer studies per size
+  plots.py html REPORT.md OUT.html   the report as one page, its images inline
+  plots.py brain TRACE.csv OUT.png   brain state over time: stimuli, activities, weights, actions
 """
-import csv
-import json
-import statistics
 import sys
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-SETS = ["natural", "unnatural"]
-ACTIONS = ["forward", "sit", "backward"]
-PAPER_TABLE2 = {"natural": (198.5, 40.88), "unnatural": (177.75, 28.34)}
-
-
-def mean_sd(values):
-    if not values:
-        return None, None
-    return statistics.fmean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
-
-
-def study(trials_csv, out_dir):
-    with open(trials_csv, newline="") as f:
-        rows = list(csv.DictReader(f))
-    figures = {"fig8": {}, "table2": {}}
-    for s in SETS:
-        figures["fig8"][s] = {}
-        for a in ACTIONS:
-            times = [float(r["time_s"]) for r in rows
-                     if r["phase"] == "finding_us" and r["set"] == s and r["action"] == a and r["success"] == "1"]
-            m, sd = mean_sd(times)
-            figures["fig8"][s][a] = {"n": len(times), "mean": m, "sd": sd}
-        times = [float(r["time_s"]) for r in rows if r["phase"] == "training" and r["set"] == s and r["success"] == "1"]
-        m, sd = mean_sd(times)
-        figures["table2"][s] = {"n": len(times), "mean": m, "sd": sd}
-
-    fig, ax = plt.subplots(figsize=(6, 4))
-    width = 0.38
-    for k, s in enumerate(SETS):
-        cells = [figures["fig8"][s][a] for a in ACTIONS]
-        xs = [i + (k - 0.5) * width for i in range(len(ACTIONS))]
-        ax.bar(xs, [c["mean"] or 0 for c in cells], width, yerr=[c["sd"] or 0 for c in cells], capsize=4,
-               label=f"{s} behaviour", color=["tab:blue", "tab:orange"][k])
-    ax.set_xticks(range(len(ACTIONS)), [f"go {a}" if a != "sit" else "sit down" for a in ACTIONS])
-    ax.set_ylabel("time to find the US (s)")
-    ax.set_title("Finding US (cf. paper Fig. 8): mean ± sd")
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(f"{out_dir}/fig8.png", dpi=100)
-    plt.close(fig)
-
-    fig, ax = plt.subplots(figsize=(6, 4))
-    labels, means, sds, colours = [], [], [], []
-    for s in SETS:
-        ours = figures["table2"][s]
-        labels += [f"{s}\npaper", f"{s}\nours"]
-        means += [PAPER_TABLE2[s][0], ours["mean"] or 0]
-        sds += [PAPER_TABLE2[s][1], ours["sd"] or 0]
-        colours += ["lightgray", "tab:blue" if s == "natural" else "tab:orange"]
-    ax.bar(range(len(labels)), means, yerr=sds, capsize=4, color=colours)
-    ax.set_xticks(range(len(labels)), labels)
-    ax.set_ylabel("time to finish training (s)")
-    ax.set_title("Classical conditioning (cf. paper Table 2): mean ± sd")
-    fig.tight_layout()
-    fig.savefig(f"{out_dir}/table2.png", dpi=100)
-    plt.close(fig)
-    with open(f"{out_dir}/figures.json", "w") as f:
-        json.dump(figures, f, indent=1, sort_keys=True)
 
 
 def brain(trace_csv, out_png):
+    import csv
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
     with open(trace_csv, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -114,10 +58,28 @@ def brain(trace_csv, out_png):
     plt.close(fig)
 
 
-if __name__ == "__main__":
-    if len(sys.argv) == 4 and sys.argv[1] == "study":
-        study(sys.argv[2], sys.argv[3])
-    elif len(sys.argv) == 4 and sys.argv[1] == "brain":
-        brain(sys.argv[2], sys.argv[3])
+def main(argv):
+    if len(argv) >= 4 and argv[1] == "study":
+        import argparse
+
+        parser = argparse.ArgumentParser(prog="plots.py study", usage=__doc__)
+        parser.add_argument("trials")
+        parser.add_argument("dir")
+        parser.add_argument("--power", action="store_true")
+        parser.add_argument("--power-resamples", type=int, default=None)
+        options = parser.parse_args(argv[2:])
+        import study_figures
+
+        study_figures.study(options.trials, options.dir, power=options.power, resamples=options.power_resamples)
+    elif len(argv) == 4 and argv[1] == "html":
+        import report_html
+
+        report_html.convert(argv[2], argv[3])
+    elif len(argv) == 4 and argv[1] == "brain":
+        brain(argv[2], argv[3])
     else:
         raise SystemExit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "klopfdog/study/report.hpp"
@@ -25,15 +26,54 @@ std::string shell_quoted(const std::string& text) {
   return out + "'";
 }
 
-bool plot(const std::string& csv, const std::string& dir) {
-  const std::string command = shell_quoted(KLOPFDOG_PLOT_PYTHON) + " " + shell_quoted(KLOPFDOG_PLOT_SCRIPT) +
-                              " study " + shell_quoted(csv) + " " + shell_quoted(dir);
-  if (std::string(KLOPFDOG_PLOT_PYTHON).empty() || std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "klopfdog: the plots could not be drawn (%s); install python3-matplotlib\n",
-                 command.c_str());
-    return false;
+std::string python_command(const std::vector<std::string>& arguments) {
+  std::string command = shell_quoted(KLOPFDOG_PLOT_PYTHON) + " " + shell_quoted(KLOPFDOG_PLOT_SCRIPT);
+  for (const auto& argument : arguments) command += " " + shell_quoted(argument);
+  return command;
+}
+
+bool plot_failed(const std::string& command) {
+  std::fprintf(stderr,
+               "klopfdog: the plots could not be drawn (%s); install python3-matplotlib and python3-scipy\n",
+               command.c_str());
+  return false;
+}
+
+// The sections come on plots.py's stdout, each after a line "@@ NAME".
+StatisticsText split_sections(const std::string& text) {
+  StatisticsText sections;
+  std::string* current = nullptr;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("@@ ", 0) == 0) {
+      current = &sections[line.substr(3)];
+    } else if (current) {
+      *current += line + "\n";
+    }
   }
+  return sections;
+}
+
+bool plot(const std::string& csv, const std::string& dir, bool power, StatisticsText& statistics) {
+  std::vector<std::string> arguments{"study", csv, dir};
+  if (power) arguments.emplace_back("--power");
+  const auto command = python_command(arguments);
+  if (std::string(KLOPFDOG_PLOT_PYTHON).empty()) return plot_failed(command);
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return plot_failed(command);
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
+  if (::pclose(pipe) != 0) return plot_failed(command);
+  statistics = split_sections(text);
   return true;
+}
+
+bool write_html(const std::string& report, const std::string& html) {
+  const auto command = python_command({"html", report, html});
+  if (std::system(command.c_str()) == 0) return true;
+  std::fprintf(stderr, "klopfdog: report.html could not be written (%s)\n", command.c_str());
+  return false;
 }
 
 }  // namespace
@@ -50,22 +90,29 @@ std::vector<study::TrialRow> read_csv(const std::string& path) {
   return study::read_table(in, path);
 }
 
-OutputPaths write_outputs(const std::vector<study::TrialRow>& rows, const std::string& dir) {
+OutputPaths write_outputs(const std::vector<study::TrialRow>& rows, const std::string& dir,
+                          const OutputOptions& options) {
   std::filesystem::create_directories(dir);
   OutputPaths paths;
   paths.csv = dir + "/trials.csv";
   paths.report = dir + "/report.md";
   write_csv(rows, paths.csv);
-  paths.plotted = plot(paths.csv, dir);
+  StatisticsText statistics;
+  paths.plotted = plot(paths.csv, dir, options.power, statistics);
   if (paths.plotted) {
     paths.fig8 = dir + "/fig8.png";
     paths.table2 = dir + "/table2.png";
   }
   const auto report = study::markdown_report(study::summarise(rows), paths.plotted ? "fig8.png" : "",
-                                             paths.plotted ? "table2.png" : "");
+                                             paths.plotted ? "table2.png" : "", statistics);
   std::ofstream out(paths.report);
   out << report;
   if (!out.flush()) throw std::runtime_error("cannot write " + paths.report);
+  out.close();
+  if (paths.plotted) {
+    paths.html = dir + "/report.html";
+    paths.plotted = write_html(paths.report, paths.html);
+  }
   return paths;
 }
 

@@ -37,6 +37,13 @@ void add_unique(std::vector<std::string>& list, const std::string& item) {
   if (std::find(list.begin(), list.end(), item) == list.end()) list.push_back(item);
 }
 
+void add_section(std::ostringstream& out, const StatisticsText& statistics, const std::string& name,
+                 const std::string& heading) {
+  const auto found = statistics.find(name);
+  if (found == statistics.end()) return;
+  out << "\n" << heading << found->second;
+}
+
 }  // namespace
 
 Statistic statistic(const std::vector<double>& values, int trials) {
@@ -100,7 +107,7 @@ Summary summarise(const std::vector<TrialRow>& rows) {
 }
 
 std::string markdown_report(const Summary& summary, const std::string& fig8_png,
-                            const std::string& table2_png) {
+                            const std::string& table2_png, const StatisticsText& statistics) {
   std::ostringstream out;
   const bool people = summary.parameters.size() == 1 && summary.parameters[0] == "person";
   out << "# klopfdog study report\n\n"
@@ -129,6 +136,7 @@ std::string markdown_report(const Summary& summary, const std::string& fig8_png,
         << (both ? (n.mean < u.mean ? "yes" : "no") : "–") << " | natural faster |\n";
   }
   if (!fig8_png.empty()) out << "\n![Fig. 8 analogue](" << fig8_png << ")\n";
+  add_section(out, statistics, "fig8", "");
 
   out << "\n## Classical conditioning (the paper's Table 2)\n\nTime to finish training, seconds: mean (sd) "
          "over "
@@ -141,9 +149,12 @@ std::string markdown_report(const Summary& summary, const std::string& fig8_png,
       << "| ours, when trained first | " << cell(summary.training_first[0]) << " | "
       << cell(summary.training_first[1]) << " |\n";
   if (!table2_png.empty()) out << "\n![Table 2 analogue](" << table2_png << ")\n";
+  add_section(out, statistics, "table2", "");
   out << "\n## Failed runs\n\n";
   if (summary.failures.empty()) out << "None: the judge passed every training run.\n";
   for (const auto& failure : summary.failures) out << "- " << failure << "\n";
+  add_section(out, statistics, "power", "## How many people the study needs (power)\n\n");
+  add_section(out, statistics, "methods", "## Statistical methods\n\n");
   return out.str();
 }
 

@@ -35,3 +35,11 @@ set_tests_properties(study.over_lcm PROPERTIES LABELS "study;cli" TIMEOUT 180 FI
 # Study mode for people: teach --study marks trials in the log, study-report makes the report.
 add_test(NAME study.study_mode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_mode.sh $<TARGET_FILE:klopfdog>)
 set_tests_properties(study.study_mode PROPERTIES LABELS "study;cli" TIMEOUT 120)
+
+# The report's statistics against hand-worked values and a second method (scipy.stats),
+# a power run on a tiny table, identical figures.json from the same table, report.html
+# with every image inline (a few seconds).
+add_test(NAME study.stats
+         COMMAND ${KLOPFDOG_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_stats.py ${CMAKE_SOURCE_DIR}/study
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/stats_trials.csv)
+set_tests_properties(study.stats PROPERTIES LABELS "study" TIMEOUT 120)

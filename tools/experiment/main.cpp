@@ -22,9 +22,11 @@ const char* kUsage =
     "usage: klopfdog experiment --subjects N --seed S [--set natural|unnatural|both] [--out DIR]\n"
     "                           [--shard K/N] [--jobs J] [--phases both|finding|training]\n"
     "                           [--param NAME=VALUE ...] [--config-dir DIR] [--traces DIR] [--lcm-logs DIR]\n"
-    "                           [--over-lcm [--lcm-url URL]]\n"
+    "                           [--over-lcm [--lcm-url URL]] [--power]\n"
     "  Runs N virtual subjects through finding the US and training (docs/study.md) and writes\n"
-    "  DIR/trials.csv, DIR/fig8.png, DIR/table2.png and DIR/report.md (default DIR: study).\n"
+    "  DIR/trials.csv, the plots, DIR/figures.json, DIR/report.md and DIR/report.html (default\n"
+    "  DIR: study), with the statistics of docs/study.md#statistics. --power adds the power of\n"
+    "  studies of 2 to 40 people, resampled from the subjects (DIR/power.png).\n"
     "  --shard K/N runs only subjects i with i % N == K-1 and writes only DIR/trials.csv;\n"
     "  `klopfdog merge` combines the shards' CSVs into the report a single run gives.\n"
     "  --jobs: worker processes (default 2). --param sets a subject parameter, e.g.\n"
@@ -90,7 +92,8 @@ study::StudyConfig read_config(cli::Arguments& args) {
 
 // Runs the subjects of one shard (or all) and writes the CSV, or the whole report.
 int run_experiment(const study::StudyConfig& config, const std::vector<int>& subjects, int jobs,
-                   const std::string& out, const std::string& shard_text) {
+                   const std::string& out, const std::string& shard_text,
+                   const study::OutputOptions& options) {
   study::ProgressBar bar("klopfdog experiment: subjects");
   const auto rows =
       study::run_subjects(config, subjects, jobs, [&](int done, int total) { bar.update(done, total); });
@@ -102,7 +105,7 @@ int run_experiment(const study::StudyConfig& config, const std::vector<int>& sub
                 shard_text.c_str(), subjects.size(), rows.size(), out.c_str());
     return cli::kExitOk;
   }
-  const auto paths = study::write_outputs(rows, out);
+  const auto paths = study::write_outputs(rows, out, options);
   const auto summary = study::summarise(rows);
   std::printf("klopfdog experiment: %d subjects, %zu trials; report %s\n", summary.subjects, rows.size(),
               paths.report.c_str());
@@ -126,11 +129,12 @@ int main(int argc, char** argv) {
     if (!shard_text.empty()) parse_shard(shard_text, shard, shards);
     const int jobs = parse_int(args.option("jobs", "2"), "--jobs");
     const auto out = args.option("out", "study");
+    const study::OutputOptions options{.power = args.flag("power")};
     args.positional();
     if (jobs < 1 || jobs > 256) throw cli::UsageError("--jobs must be from 1 to 256");
     study::check_configs(config);
     const auto subjects = study::shard_subjects(config.subjects, shard, shards);
     if (subjects.empty()) throw cli::UsageError("shard " + shard_text + " holds no subjects");
-    return [=] { return run_experiment(config, subjects, jobs, out, shard_text); };
+    return [=] { return run_experiment(config, subjects, jobs, out, shard_text, options); };
   });
 }

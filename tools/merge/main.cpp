@@ -11,10 +11,10 @@
 namespace {
 
 const char* kUsage =
-    "usage: klopfdog merge [--out DIR] SHARD.csv...\n"
+    "usage: klopfdog merge [--out DIR] [--power] SHARD.csv...\n"
     "  Reads the shards' trial CSVs (klopfdog experiment --shard K/N), checks that they come from\n"
-    "  one study and hold each subject once, and writes DIR/trials.csv, the plots and report.md\n"
-    "  (default DIR: study).\n";
+    "  one study and hold each subject once, and writes DIR/trials.csv, the plots, report.md and\n"
+    "  report.html (default DIR: study). --power as for klopfdog experiment.\n";
 
 }  // namespace
 
@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   using namespace klopfdog;
   return cli::run_command("klopfdog merge", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto out = args.option("out", "study");
+    const study::OutputOptions options{.power = args.flag("power")};
     const auto inputs = args.positional();
     if (inputs.empty()) throw cli::UsageError("name at least one shard CSV");
     std::vector<study::TrialRow> rows;
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
       seen.insert(here.begin(), here.end());
     }
     study::sort_rows(rows);
-    return [rows, out, shards = inputs.size(), subjects = seen.size()] {
-      const auto paths = study::write_outputs(rows, out);
+    return [rows, out, options, shards = inputs.size(), subjects = seen.size()] {
+      const auto paths = study::write_outputs(rows, out, options);
       std::printf("klopfdog merge: %zu shards, %zu subjects, %zu trials; report %s\n", shards, subjects,
                   rows.size(), paths.report.c_str());
       return paths.plotted ? cli::kExitOk : cli::kExitFailure;

@@ -1,6 +1,7 @@
 // What `klopfdog experiment` and `klopfdog merge` write into an output folder:
-// the trial CSV, the plots (tools/study/plots.py, matplotlib) and the report.
-// Both go through here, so a merge of shards writes what a single run writes.
+// the trial CSV, the plots and statistics (study/plots.py: matplotlib, SciPy) and the
+// report, as Markdown and as one self-contained HTML page. Both go through here, so a
+// merge of shards writes what a single run writes.
 #pragma once
 
 #include <string>
@@ -11,14 +12,20 @@
 namespace klopfdog::study {
 
 struct OutputPaths {
-  std::string csv, report, fig8, table2;
+  std::string csv, report, html, fig8, table2;
   bool plotted = false;
 };
 
-// Writes trials.csv, fig8.png, table2.png, figures.json and report.md into `dir`.
-// Throws std::runtime_error when a file cannot be written; a failed plot is reported
-// on stderr and left out of the report.
-OutputPaths write_outputs(const std::vector<study::TrialRow>& rows, const std::string& dir);
+struct OutputOptions {
+  bool power = false;  // also the power of studies of 2 to 40 people (power.png; some seconds)
+};
+
+// Writes trials.csv, fig8.png, fig8_km.png, table2.png, figures.json, report.md and
+// report.html into `dir` (and power.png with options.power). Throws std::runtime_error
+// when a file cannot be written; a failed plot is reported on stderr and left out of
+// the report, and then there is no report.html.
+OutputPaths write_outputs(const std::vector<study::TrialRow>& rows, const std::string& dir,
+                          const OutputOptions& options = {});
 void write_csv(const std::vector<study::TrialRow>& rows, const std::string& path);
 std::vector<study::TrialRow> read_csv(const std::string& path);
 

@@ -39,8 +39,13 @@ inline constexpr double kPaperUnnaturalMean = 177.75, kPaperUnnaturalSd = 28.34;
 Summary summarise(const std::vector<TrialRow>& rows);
 Statistic statistic(const std::vector<double>& values, int trials);
 
-// `plots` names the PNG files beside the report; empty ones are left out.
+// The statistics sections plots.py computes (SciPy; docs/study.md#statistics), by name:
+// "fig8" and "table2" follow their tables, "power" and "methods" close the report.
+using StatisticsText = std::map<std::string, std::string>;
+
+// `fig8_png` and `table2_png` name the PNG files beside the report; empty ones are left
+// out, as are sections `statistics` lacks.
 std::string markdown_report(const Summary& summary, const std::string& fig8_png,
-                            const std::string& table2_png);
+                            const std::string& table2_png, const StatisticsText& statistics = {});
 
 }  // namespace klopfdog::study
