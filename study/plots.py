@@ -8,6 +8,7 @@
       after a line `@@ NAME` (fig8, table2, power, methods). --power-resamples (default
       1000) lets a test draw fewer studies per size
   plots.py html REPORT.md OUT.html   the report as one page, its images inline
+  plots.py sweep DIR NAME V1 V2 ...  a sweep's points DIR/NAME=V/figures.json -> DIR/sweep.png, sweep.md
   plots.py brain TRACE.csv OUT.png   brain state over time: stimuli, activities, weights, actions
 """
 import sys
@@ -71,6 +72,10 @@ def main(argv):
         import study_figures
 
         study_figures.study(options.trials, options.dir, power=options.power, resamples=options.power_resamples)
+    elif len(argv) >= 5 and argv[1] == "sweep":
+        import study_sweep
+
+        study_sweep.sweep(argv[2], argv[3], argv[4:])
     elif len(argv) == 4 and argv[1] == "html":
         import report_html
 

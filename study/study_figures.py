@@ -108,7 +108,8 @@ def fig8_km(study, out_dir):
         ax.set_xlim(0, study.give_up_s * 1.02)
         ax.set_ylim(0, 1.02)
         ax.set_xlabel("time searching (s)")
-        ax.legend(fontsize=7, loc="upper right")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7, loc="upper right")
     axes[0].set_ylabel("still searching (Kaplan–Meier)")
     fig.suptitle("Finding the US: Kaplan–Meier curves; + a search censored at give_up_s", fontsize=9)
     fig.subplots_adjust(left=0.07, right=0.99, top=0.86, bottom=0.15, wspace=0.08)

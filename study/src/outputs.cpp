@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "klopfdog/study/report.hpp"
+#include "klopfdog/study/subject.hpp"
 
 namespace klopfdog::study {
 
@@ -114,6 +115,35 @@ OutputPaths write_outputs(const std::vector<study::TrialRow>& rows, const std::s
     paths.plotted = write_html(paths.report, paths.html);
   }
   return paths;
+}
+
+Sweep parse_sweep(const std::string& text) {
+  Sweep sweep;
+  const auto equals = text.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw std::invalid_argument("--sweep must be NAME=V1,V2,...");
+  sweep.name = text.substr(0, equals);
+  std::istringstream values(text.substr(equals + 1));
+  for (std::string value; std::getline(values, value, ',');) {
+    SubjectParameters check;
+    if (!set_parameter(check, sweep.name, value))
+      throw std::invalid_argument("--sweep " + sweep.name + "=" + value + ": unknown name or bad value");
+    for (const auto& seen : sweep.values) {
+      if (seen == value) throw std::invalid_argument("--sweep: " + value + " given twice");
+    }
+    sweep.values.push_back(value);
+  }
+  if (sweep.values.empty()) throw std::invalid_argument("--sweep " + sweep.name + ": no values");
+  return sweep;
+}
+
+bool write_sweep(const Sweep& sweep, const std::string& dir) {
+  std::vector<std::string> arguments{"sweep", dir, sweep.name};
+  arguments.insert(arguments.end(), sweep.values.begin(), sweep.values.end());
+  const auto command = python_command(arguments);
+  if (std::string(KLOPFDOG_PLOT_PYTHON).empty() || std::system(command.c_str()) != 0)
+    return plot_failed(command);
+  return true;
 }
 
 ProgressBar::ProgressBar(std::string what)

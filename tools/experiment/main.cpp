@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "cli.hpp"
@@ -22,11 +23,13 @@ const char* kUsage =
     "usage: klopfdog experiment --subjects N --seed S [--set natural|unnatural|both] [--out DIR]\n"
     "                           [--shard K/N] [--jobs J] [--phases both|finding|training]\n"
     "                           [--param NAME=VALUE ...] [--config-dir DIR] [--traces DIR] [--lcm-logs DIR]\n"
-    "                           [--over-lcm [--lcm-url URL]] [--power]\n"
+    "                           [--over-lcm [--lcm-url URL]] [--power] [--sweep NAME=V1,V2,...]\n"
     "  Runs N virtual subjects through finding the US and training (docs/study.md) and writes\n"
     "  DIR/trials.csv, the plots, DIR/figures.json, DIR/report.md and DIR/report.html (default\n"
     "  DIR: study), with the statistics of docs/study.md#statistics. --power adds the power of\n"
-    "  studies of 2 to 40 people, resampled from the subjects (DIR/power.png).\n"
+    "  studies of 2 to 40 people, resampled from the subjects (DIR/power.png). --sweep runs the\n"
+    "  study at each value of a subject parameter into DIR/NAME=V/ and plots Fig. 8's effects and\n"
+    "  Table 2's means against it (DIR/sweep.png, DIR/sweep.md); with --shard, each point's CSV.\n"
     "  --shard K/N runs only subjects i with i % N == K-1 and writes only DIR/trials.csv;\n"
     "  `klopfdog merge` combines the shards' CSVs into the report a single run gives.\n"
     "  --jobs: worker processes (default 2). --param sets a subject parameter, e.g.\n"
@@ -119,6 +122,32 @@ int run_experiment(const study::StudyConfig& config, const std::vector<int>& sub
   return paths.plotted ? cli::kExitOk : cli::kExitFailure;
 }
 
+// Every point of a sweep is a study of its own, in DIR/NAME=VALUE/; then the sweep's plot.
+int run_sweep(const study::StudyConfig& config, const study::Sweep& sweep, const std::vector<int>& subjects,
+              int jobs, const std::string& out, const std::string& shard_text,
+              const study::OutputOptions& options) {
+  int status = cli::kExitOk;
+  for (const auto& value : sweep.values) {
+    auto point = config;
+    study::set_parameter(point.parameters, sweep.name, value);
+    std::printf("klopfdog experiment: %s=%s\n", sweep.name.c_str(), value.c_str());
+    const int result = run_experiment(point, subjects, jobs, sweep.folder(out, value), shard_text, options);
+    if (result != cli::kExitOk) status = result;
+  }
+  if (shard_text.empty() && !study::write_sweep(sweep, out)) status = cli::kExitFailure;
+  return status;
+}
+
+study::Sweep read_sweep(cli::Arguments& args) {
+  const auto text = args.option("sweep", "");
+  if (text.empty()) return {};
+  try {
+    return study::parse_sweep(text);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -130,11 +159,14 @@ int main(int argc, char** argv) {
     const int jobs = parse_int(args.option("jobs", "2"), "--jobs");
     const auto out = args.option("out", "study");
     const study::OutputOptions options{.power = args.flag("power")};
+    const auto sweep = read_sweep(args);
     args.positional();
     if (jobs < 1 || jobs > 256) throw cli::UsageError("--jobs must be from 1 to 256");
     study::check_configs(config);
     const auto subjects = study::shard_subjects(config.subjects, shard, shards);
     if (subjects.empty()) throw cli::UsageError("shard " + shard_text + " holds no subjects");
+    if (!sweep.values.empty())
+      return [=] { return run_sweep(config, sweep, subjects, jobs, out, shard_text, options); };
     return [=] { return run_experiment(config, subjects, jobs, out, shard_text, options); };
   });
 }

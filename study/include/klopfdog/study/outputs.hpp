@@ -27,6 +27,21 @@ struct OutputOptions {
 OutputPaths write_outputs(const std::vector<study::TrialRow>& rows, const std::string& dir,
                           const OutputOptions& options = {});
 void write_csv(const std::vector<study::TrialRow>& rows, const std::string& path);
+
+// A sensitivity sweep: one study per value of a subject parameter, in dir/NAME=VALUE/.
+struct Sweep {
+  std::string name;
+  std::vector<std::string> values;
+  std::string folder(const std::string& dir, const std::string& value) const {
+    return dir + "/" + name + "=" + value;
+  }
+};
+// Parses NAME=V1,V2,... and checks every value against the subject parameters; throws
+// std::invalid_argument saying what is wrong.
+Sweep parse_sweep(const std::string& text);
+// Plots Fig. 8's effects and Table 2's means against the values (each point's
+// figures.json) into dir/sweep.png and dir/sweep.md; false when the plot failed.
+bool write_sweep(const Sweep& sweep, const std::string& dir);
 std::vector<study::TrialRow> read_csv(const std::string& path);
 
 // A one-line progress bar on stderr, drawn only when stderr is a terminal.
