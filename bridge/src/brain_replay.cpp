@@ -6,8 +6,8 @@
 #include <memory>
 #include <ostream>
 
-#include "klopfdog/bridge/brain_node.hpp"
-#include "klopfdog/bridge/study_brain.hpp"
+#include "klopfdog/bridge/brain_runner.hpp"
+#include "klopfdog/bridge/inbox.hpp"
 #include "klopfdog/core/protocol.hpp"
 #include "klopfdog/core/weights_file.hpp"
 
@@ -107,7 +107,7 @@ std::vector<Install> installs_in(const std::string& path, const Channels& channe
 template <class Message>
 std::int64_t frame_number_of(const lcm_eventlog_event_t& event) {
   Message message;
-  return message.decode(event.data, 0, event.datalen) >= 0 ? message.frame_number : -1;
+  return decode_recorded(event.data, event.datalen, message) ? message.frame_number : -1;
 }
 
 // A recorded brain state or action command of a study session and the frame it answers.
@@ -132,7 +132,7 @@ ReplayResult replay_study_log(const std::string& log_path, const core::StudySets
   const std::int64_t first_frame_after = installs.front().after_frame_number;
   ReplayResult result;
   RecordingSink sink(result, nullptr, sets.sets.front().training);
-  StudyBrain brain(sets, sink);
+  BrainRunner brain(sets, sink);
   std::size_t next = 0;
   Inbox<lcmt_sensor_frame> frames(
       nullptr, channels.sensor_frame,
@@ -173,10 +173,11 @@ ReplayResult replay_log(const std::string& log_path, const core::BrainConfig& co
   auto log = open_log(log_path);
   ReplayResult result;
   RecordingSink sink(result, trace, config);
-  BrainNode brain(config, sink);
-  if (!weights_path.empty()) core::load_weights(brain.network(), config, weights_path);
-  sink.attach(brain.network());
-  if (trace) core::write_trace_header(*trace, brain.network(), config);
+  BrainRunner brain(config, sink);
+  auto& network = brain.active().network();
+  if (!weights_path.empty()) core::load_weights(network, config, weights_path);
+  sink.attach(network);
+  if (trace) core::write_trace_header(*trace, network, config);
   Inbox<lcmt_sensor_frame> frames(
       nullptr, channels.sensor_frame, [&](const lcmt_sensor_frame& f) { brain.on_update(f); }, {},
       "klopfdog replay");
@@ -199,14 +200,16 @@ namespace {
 // "step S, frame F" of an encoded brain state, for a reader looking for it in the log.
 std::string describe_state(const std::vector<std::uint8_t>& bytes) {
   lcmt_brain_state state;
-  if (state.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return "not a brain state";
+  if (!decode_recorded(bytes.data(), static_cast<std::int32_t>(bytes.size()), state))
+    return "not a brain state";
   return "step " + std::to_string(state.step) + ", frame " + std::to_string(state.frame_number);
 }
 
 // "sit at step S, frame F" of an encoded action command.
 std::string describe_command(const std::vector<std::uint8_t>& bytes) {
   lcmt_action_command command;
-  if (command.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return "not an action command";
+  if (!decode_recorded(bytes.data(), static_cast<std::int32_t>(bytes.size()), command))
+    return "not an action command";
   return command.action_name + " (" + std::to_string(command.action) + ") at step " +
          std::to_string(command.step) + ", frame " + std::to_string(command.frame_number);
 }

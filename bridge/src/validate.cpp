@@ -113,6 +113,13 @@ const char* validate(const lcmt_trainer_command& m) noexcept {
   return nullptr;
 }
 
+const char* validate_study_mark(const lcmt_trainer_command& m) noexcept {
+  if (m.schema_version != lcmt_trainer_command::SCHEMA_VERSION) return "unknown schema_version";
+  if (m.note.empty()) return "a study mark without a note";
+  if (m.note.size() > kTextCapacity) return "note too long";
+  return nullptr;
+}
+
 const char* validate(const lcmt_heartbeat& m) noexcept {
   if (m.schema_version != lcmt_heartbeat::SCHEMA_VERSION) return "unknown schema_version";
   if (m.process.empty() || m.process.size() > kNameCapacity) return "process name empty or too long";

@@ -111,6 +111,7 @@ void SessionLog::mark(const std::string& note) {
   auto m = parts_->trainer;
   m.utime = last_update_utime();
   m.kind = lcmt_trainer_command::KIND_HAND_AWAY;  // unused here: only the note counts on this channel
+  m.sensor.clear();                               // a mark is no press: a valid trainer command
   m.note = note.substr(0, 256);
   parts_->log.write(parts_->channels.study_trial, m);
 }

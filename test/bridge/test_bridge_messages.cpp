@@ -183,6 +183,33 @@ TEST(BridgeMessages, ValidationRefusesBadValues) {
   EXPECT_NE(bridge::validate(state), nullptr);
 }
 
+// A study's trial mark is read for its time and note only: a mark from an older session
+// log that carries the last press's sensor still counts; one without a note does not.
+TEST(BridgeMessages, AStudyMarkIsCheckedForItsNoteOnly) {
+  lcmt_trainer_command mark;
+  bridge::prepare(mark);
+  mark.kind = lcmt_trainer_command::KIND_HAND_AWAY;
+  mark.sensor = "back_front";
+  mark.note = "event=start subject=1";
+  EXPECT_NE(bridge::validate(mark), nullptr);
+  const auto bytes = encoded(mark);
+  lcmt_trainer_command decoded;
+  const char* problem = nullptr;
+  EXPECT_EQ(bridge::decode_checked(bytes.data(), bytes.size(), decoded, problem, bridge::validate_study_mark),
+            bridge::Verdict::kAccepted);
+  EXPECT_EQ(decoded.note, mark.note);
+  EXPECT_EQ(bridge::decode_checked(bytes.data(), bytes.size(), decoded, problem), bridge::Verdict::kInvalid);
+
+  mark.note.clear();
+  const auto no_note = encoded(mark);
+  EXPECT_EQ(
+      bridge::decode_checked(no_note.data(), no_note.size(), decoded, problem, bridge::validate_study_mark),
+      bridge::Verdict::kInvalid);
+  EXPECT_EQ(
+      bridge::decode_checked(bytes.data(), bytes.size() / 2, decoded, problem, bridge::validate_study_mark),
+      bridge::Verdict::kTruncated);
+}
+
 TEST(BridgeMessages, InboxCountsAndDropsEveryKindOfBadMessage) {
   int delivered = 0;
   int dropped = 0;

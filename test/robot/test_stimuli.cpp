@@ -112,4 +112,11 @@ TEST(Calibration, BadFilesNameLineAndKey) {
   expect("ball: {cr: [200, 100]}\n", 1, "ball.cr");
   expect("ball: {cr: [150, 230], colour: pink}\n", 1, "ball.colour");
   expect("robot: x\nlights: on\n", 2, "lights");
+  // Keys are words, each once; the robot's name is a word too (none of these may escape
+  // as a YAML conversion error).
+  expect("[touch]: {}\n", 1, "");
+  expect("touch:\n  head: {on: 9}\n  head: {on: 8}\n", 3, "touch.head");
+  expect("touch:\n  head: {[1]: 2}\n", 2, "touch.head");
+  expect("robot: {name: x}\n", 1, "robot");
+  expect("chest:\n  hand_below_m: {standing: 0.1, standing: 0.2}\n", 2, "chest.hand_below_m.standing");
 }

@@ -26,7 +26,10 @@ done
 fail() { echo "$1"; echo "--- screen:"; cat "$work/screen.txt"; exit 1; }
 grep -q "study: subject 7, set unnatural" "$work/screen.txt" || fail "no study line on the screen"
 grep -q "TEACH-EXIT-0" "$work/end.txt" || fail "teach did not end cleanly"
-"$klopfdog" study-report --out "$work/report" "$work/session.lcmlog" > /dev/null || fail "study-report failed"
+"$klopfdog" study-report --out "$work/report" "$work/session.lcmlog" > /dev/null 2> "$work/report.err" ||
+  { cat "$work/report.err"; fail "study-report failed"; }
+# Every mark the session wrote is a valid message: none is refused.
+if grep -q refused "$work/report.err"; then cat "$work/report.err"; fail "study-report refused marks of a fresh log"; fi
 csv="$work/report/trials.csv"
 grep -q ",7,0,unnatural,finding_us,1,natural,forward,ball,natural.yaml,0,1," "$csv" || { cat "$csv"; fail "no found forward trial"; }
 grep -q ",7,0,unnatural,finding_us,2,unnatural,sit,head,unnatural.yaml,0,1," "$csv" || { cat "$csv"; fail "no found sit trial"; }

@@ -1,5 +1,8 @@
 #include "calibration_file.hpp"
 
+#include <set>
+#include <string>
+
 #include "klopfdog/core/yaml_reader.hpp"
 
 namespace klopfdog::hal {
@@ -18,8 +21,9 @@ class Reader : public core::YamlReader {
 
 void read_touch(const Reader& reader, const YAML::Node& node, const std::string& key, TouchThreshold& out) {
   reader.require_map(node, key);
+  std::set<std::string> field_keys;
   for (const auto& field : node) {
-    const auto name = field.first.as<std::string>();
+    const auto name = reader.key(field.first, key, field_keys);
     if (name == "on")
       out.on = reader.number<int>(field.second, key + ".on");
     else if (name == "off")
@@ -33,8 +37,9 @@ void read_touch(const Reader& reader, const YAML::Node& node, const std::string&
 
 void read_touch_section(const Reader& reader, const YAML::Node& node, Calibration& c) {
   reader.require_map(node, "touch");
+  std::set<std::string> entry_keys;
   for (const auto& entry : node) {
-    const auto name = entry.first.as<std::string>();
+    const auto name = reader.key(entry.first, "touch", entry_keys);
     const auto key = "touch." + name;
     if (name == "head")
       read_touch(reader, entry.second, key, c.head);
@@ -52,13 +57,15 @@ void read_touch_section(const Reader& reader, const YAML::Node& node, Calibratio
 void read_chest_section(const Reader& reader, const YAML::Node& node, Calibration& c) {
   reader.require_map(node, "chest");
   static const char* const postures[kPostureCount] = {"standing", "walking", "sitting", "lying", "moving"};
+  std::set<std::string> entry_keys;
   for (const auto& entry : node) {
-    const auto name = entry.first.as<std::string>();
+    const auto name = reader.key(entry.first, "chest", entry_keys);
     if (name != "hand_below_m")
       reader.fail(entry.first, "chest." + name, "unknown key (known: hand_below_m)");
     reader.require_map(entry.second, "chest.hand_below_m");
+    std::set<std::string> posture_keys;
     for (const auto& posture : entry.second) {
-      const auto which = posture.first.as<std::string>();
+      const auto which = reader.key(posture.first, "chest.hand_below_m", posture_keys);
       const auto key = "chest.hand_below_m." + which;
       int index = -1;
       for (int p = 0; p < kPostureCount; ++p) {
@@ -83,8 +90,9 @@ void read_range(const Reader& reader, const YAML::Node& node, const std::string&
 
 void read_ball_section(const Reader& reader, const YAML::Node& node, Calibration& c) {
   reader.require_map(node, "ball");
+  std::set<std::string> entry_keys;
   for (const auto& entry : node) {
-    const auto name = entry.first.as<std::string>();
+    const auto name = reader.key(entry.first, "ball", entry_keys);
     const auto key = "ball." + name;
     if (name == "cr")
       read_range(reader, entry.second, key, c.ball.cr_min, c.ball.cr_max);
@@ -111,10 +119,11 @@ Calibration parse_calibration(const std::string& yaml_text, const std::string& f
   Calibration calibration;
   if (root.IsNull()) return calibration;
   if (!root.IsMap()) throw ConfigError(file, 1, "", "a calibration file is a YAML map");
+  std::set<std::string> entry_keys;
   for (const auto& entry : root) {
-    const auto name = entry.first.as<std::string>();
+    const auto name = reader.key(entry.first, "", entry_keys);
     if (name == "robot")
-      calibration.robot = entry.second.as<std::string>();
+      calibration.robot = reader.scalar<std::string>(entry.second, "robot", "a name");
     else if (name == "touch")
       read_touch_section(reader, entry.second, calibration);
     else if (name == "chest")

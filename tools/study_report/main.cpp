@@ -9,6 +9,8 @@
 
 #include "cli.hpp"
 #include "klopfdog/bridge/channels.hpp"
+#include "klopfdog/bridge/inbox.hpp"
+#include "klopfdog/bridge/validate.hpp"
 #include "klopfdog/lcmt_trainer_command.hpp"
 #include "klopfdog/study/outputs.hpp"
 #include "klopfdog/study/study_marks.hpp"
@@ -22,20 +24,34 @@ const char* kUsage =
     "  Reads the trial marks of klopfdog teach --study or study-console from each log and writes\n"
     "  DIR/trials.csv, the plots and DIR/report.md (default DIR: study).\n";
 
+// A log's trial marks, each decoded as a live message is; a mark that is not one is
+// counted and named on standard error, and the rest of the log still counts.
 std::vector<study::StudyMark> marks_of(const std::string& path, const std::string& channel) {
   lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
   if (!log) throw cli::UsageError("cannot read the LCM log " + path);
   std::vector<study::StudyMark> marks;
+  long long refused = 0;
+  const char* last_problem = nullptr;
   for (lcm_eventlog_event_t* event = lcm_eventlog_read_next_event(log); event;
        event = lcm_eventlog_read_next_event(log)) {
     lcmt_trainer_command m;
-    if (std::string(event->channel, static_cast<std::size_t>(event->channellen)) == channel &&
-        m.decode(event->data, 0, event->datalen) >= 0) {
-      marks.push_back({m.utime, m.note});
+    const char* problem = nullptr;
+    if (std::string(event->channel, static_cast<std::size_t>(event->channellen)) == channel) {
+      if (event->datalen >= 0 &&
+          bridge::decode_checked(event->data, static_cast<std::size_t>(event->datalen), m, problem,
+                                 bridge::validate_study_mark) == bridge::Verdict::kAccepted) {
+        marks.push_back({m.utime, m.note});
+      } else {
+        ++refused;
+        last_problem = problem ? problem : "negative length";
+      }
     }
     lcm_eventlog_free_event(event);
   }
   lcm_eventlog_destroy(log);
+  if (refused > 0)
+    std::fprintf(stderr, "klopfdog study-report: %s: %lld trial marks refused (last: %s)\n", path.c_str(),
+                 refused, last_problem);
   return marks;
 }
 

@@ -41,10 +41,11 @@ struct InboxCounters {
 
 enum class Verdict { kAccepted, kOversized, kTruncated, kWrongType, kInvalid };
 
-// Decodes and validates `size` bytes into `message`. Never throws; on a refusal
-// `problem` names why.
-template <class Message>
-Verdict decode_checked(const void* data, std::size_t size, Message& message, const char*& problem) noexcept {
+// Decodes `size` bytes into `message` and checks it with `check` (a message's own
+// validate unless told otherwise). Never throws; on a refusal `problem` names why.
+template <class Message, class Check>
+Verdict decode_checked(const void* data, std::size_t size, Message& message, const char*& problem,
+                       Check check) noexcept {
   problem = nullptr;
   if (size > MaxBytes<Message>::value) {
     problem = "oversized";
@@ -76,8 +77,13 @@ Verdict decode_checked(const void* data, std::size_t size, Message& message, con
     problem = "bytes left over (oversized)";
     return Verdict::kOversized;
   }
-  problem = validate(message);
+  problem = check(message);
   return problem ? Verdict::kInvalid : Verdict::kAccepted;
+}
+
+template <class Message>
+Verdict decode_checked(const void* data, std::size_t size, Message& message, const char*& problem) noexcept {
+  return decode_checked(data, size, message, problem, [](const Message& m) noexcept { return validate(m); });
 }
 
 // A recorded message (an LCM log's event) decoded and validated as a live one would be:

@@ -79,6 +79,10 @@ const char* validate(const lcmt_action_command& message) noexcept;
 const char* validate(const lcmt_action_event& message) noexcept;
 const char* validate(const lcmt_stimulus_event& message) noexcept;
 const char* validate(const lcmt_trainer_command& message) noexcept;
+// A study's trial mark rides on STUDY_TRIAL as a trainer command of which only the time
+// and the note are read; its kind and sensor are not checked (session logs written before
+// 2026-12-16 carry the last press's sensor there).
+const char* validate_study_mark(const lcmt_trainer_command& message) noexcept;
 const char* validate(const lcmt_heartbeat& message) noexcept;
 const char* validate(const lcmt_brain_state& message) noexcept;
 const char* validate(const lcmt_brain_select& message) noexcept;
