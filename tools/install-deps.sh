@@ -14,6 +14,7 @@ DEBIAN_PACKAGES=(
   python3 python3-pip python3-matplotlib python3-numpy python3-scipy
   iproute2
   tmux
+  slurm-wlm munge
 )
 PYPI_PACKAGES=(lcm)
 
