@@ -3,7 +3,7 @@ model: paper
 tau: 5
 c: [5.0, 3.0, 1.5, 0.75, 0.25]
 threshold: 0.5
-initial_cs_weight: 0.1
+# no initial_cs_weight: the paper's learned weights start at 0 (docs/learning.md, change 5)
 period_ms: 96
 inputs: [ball, head, back_front, back_middle, back_rear, chest, chin]
 neurons:
