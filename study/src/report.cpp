@@ -125,8 +125,9 @@ std::string markdown_report(const Summary& summary, const std::string& fig8_png,
 
   out << "## Finding US (the paper's Fig. 8)\n\nTime to find each US in seconds: mean (sd) over the subjects "
          "who "
-         "found it; [found/trials] when some gave up.\n\n| action | natural, ours | unnatural, ours | "
-         "natural faster? |"
+         "found it; [found/trials] when some gave up. Whether the difference is more than chance: the "
+         "paired statistics below.\n\n| action | natural, ours | unnatural, ours | "
+         "natural mean lower? |"
          " paper |\n| --- | --- | --- | --- | --- |\n";
   for (std::size_t a = 0; a < 3; ++a) {
     const auto& n = summary.finding[0][a];
