@@ -66,4 +66,5 @@
 #include <antSharedBufferDef.h>
 #include <antSharedBufferFunc.h>
 #include <antTypes.h>
+#include <openr_host/ant_msg.h>
 #include <openr_host/object_type.hpp>

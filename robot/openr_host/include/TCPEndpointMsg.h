@@ -7,6 +7,7 @@
 
 #include <IPAddress.h>
 #include <antEnvMsg.h>
+#include <openr_host/ant_msg.h>
 
 enum TCPEndpointError {
   TCP_SUCCESS = 0,
@@ -52,252 +53,164 @@ enum TCPEndpointOperation {
   TCPEndpoint_Operation_Address = 13
 };
 
-/* The fields are set by the constructors' initialisers rather than assigned, which
- * is the same for a program and keeps C++11 compilers from warning about
- * IPAddress's implicit assignment. */
+/* The messages' fields are set by the constructors' initialisers, not assigned (see
+ * openr_host/ant_msg.h). */
 
-struct TCPEndpointBaseMsg : public antEnvMsg {
- public:
-  TCPEndpointError error;
-
- public:
-  TCPEndpointBaseMsg() : antEnvMsg(), error(TCP_FAIL) {}
-  TCPEndpointBaseMsg(antModuleRef& _module, TCPEndpointOperation _operation);
-
-  antError Reply(TCPEndpointError _error);
-};
+OPENR_HOST_ENDPOINT_BASE_MSG(TCP);
 
 /* How many connections a backlog listen may queue. */
 struct TCPEndpointBacklogQueueMsg : public TCPEndpointBaseMsg {
- public:
   int16 backlog;
 
- public:
-  TCPEndpointBacklogQueueMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointBacklogQueueMsg(antModuleRef& _module, int16 _backlog);
+  TCPEndpointBacklogQueueMsg() {}
+  TCPEndpointBacklogQueueMsg(antModuleRef& _module, int16 _backlog)
+      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_BacklogQueues), backlog(_backlog) {}
 };
 
 struct TCPEndpointBindMsg : public TCPEndpointBaseMsg {
- public:
   IPAddress lAddress;
   Port lPort;
 
- public:
-  TCPEndpointBindMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointBindMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort);
+  TCPEndpointBindMsg() {}
+  TCPEndpointBindMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort)
+      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Bind), lAddress(_lAddress), lPort(_lPort) {}
 };
+
+namespace openr_host {
+/* Listen, BacklogListen and Connect: both ends, and nothing else. */
+template <TCPEndpointOperation kOperation>
+struct TCPEndpointEndsMsg : public TCPEndpointBaseMsg, public EndpointEnds {
+  TCPEndpointEndsMsg() {}
+  TCPEndpointEndsMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort, IPAddress _fAddress,
+                     Port _fPort)
+      : TCPEndpointBaseMsg(_module, kOperation), EndpointEnds(_lAddress, _lPort, _fAddress, _fPort) {}
+};
+}  // namespace openr_host
 
 /* Answered when a peer has connected. */
-struct TCPEndpointListenMsg : public TCPEndpointBaseMsg {
- public:
-  IPAddress lAddress;
-  Port lPort;
-  IPAddress fAddress;
-  Port fPort;
-
- public:
-  TCPEndpointListenMsg() : TCPEndpointBaseMsg() {}
+struct TCPEndpointListenMsg : public openr_host::TCPEndpointEndsMsg<TCPEndpoint_Operation_Listen> {
+  TCPEndpointListenMsg() {}
   TCPEndpointListenMsg(antModuleRef& _module, IPAddress _lAddress = 0, Port _lPort = 0,
-                       IPAddress _fAddress = 0, Port _fPort = 0);
+                       IPAddress _fAddress = 0, Port _fPort = 0)
+      : TCPEndpointEndsMsg(_module, _lAddress, _lPort, _fAddress, _fPort) {}
 };
 
-struct TCPEndpointBacklogListenMsg : public TCPEndpointBaseMsg {
- public:
-  IPAddress lAddress;
-  Port lPort;
-  IPAddress fAddress;
-  Port fPort;
-
- public:
-  TCPEndpointBacklogListenMsg() : TCPEndpointBaseMsg() {}
+/* Answered, like a listen, when a peer has connected; the answer's queue goes to accept. */
+struct TCPEndpointBacklogListenMsg
+    : public openr_host::TCPEndpointEndsMsg<TCPEndpoint_Operation_BacklogListen> {
+  TCPEndpointBacklogListenMsg() {}
   TCPEndpointBacklogListenMsg(antModuleRef& _module, IPAddress _lAddress = 0, Port _lPort = 0,
-                              IPAddress _fAddress = 0, Port _fPort = 0);
-};
-
-struct TCPEndpointAcceptMsg : public TCPEndpointBaseMsg {
- public:
-  IPAddress lAddress;
-  Port lPort;
-  IPAddress fAddress;
-  Port fPort;
-  int16 queueNr;
-
- public:
-  TCPEndpointAcceptMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointAcceptMsg(antModuleRef& _module);
-};
-
-struct TCPEndpointConnectMsg : public TCPEndpointBaseMsg {
- public:
-  IPAddress lAddress;
-  Port lPort;
-  IPAddress fAddress;
-  Port fPort;
-
- public:
-  TCPEndpointConnectMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointConnectMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort, IPAddress _fAddress,
-                        Port _fPort);
+                              IPAddress _fAddress = 0, Port _fPort = 0)
+      : TCPEndpointEndsMsg(_module, _lAddress, _lPort, _fAddress, _fPort) {}
 };
 
 struct TCPEndpointSendMsg : public TCPEndpointBaseMsg {
- public:
   byte* buffer;
   int size;
   int16 queueNr;
 
- public:
-  TCPEndpointSendMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointSendMsg(antModuleRef& _module, byte* _buffer, int _size, int16 _queueNr = 0);
+  TCPEndpointSendMsg() {}
+  TCPEndpointSendMsg(antModuleRef& _module, byte* _buffer, int _size, int16 _queueNr = 0)
+      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Send),
+        buffer(_buffer),
+        size(_size),
+        queueNr(_queueNr) {}
+};
+
+struct TCPEndpointAcceptMsg : public TCPEndpointBaseMsg, public openr_host::EndpointEnds {
+  int16 queueNr;
+
+  TCPEndpointAcceptMsg() {}
+  TCPEndpointAcceptMsg(antModuleRef& _module) : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Accept) {}
 };
 
 /* Answered with at least sizeMin and at most sizeMax bytes in buffer; the answer's
  * sizeMin is the number received. */
 struct TCPEndpointReceiveMsg : public TCPEndpointBaseMsg {
- public:
   byte* buffer;
   int sizeMin;
   int sizeMax;
   int16 queueNr;
 
- public:
-  TCPEndpointReceiveMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointReceiveMsg(antModuleRef& _module, byte* _buffer, int _sizeMin, int _sizeMax, int16 _queueNr = 0);
+  TCPEndpointReceiveMsg() {}
+  TCPEndpointReceiveMsg(antModuleRef& _module, byte* _buffer, int _sizeMin, int _sizeMax, int16 _queueNr = 0)
+      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Receive),
+        buffer(_buffer),
+        sizeMin(_sizeMin),
+        sizeMax(_sizeMax),
+        queueNr(_queueNr) {}
+};
+
+struct TCPEndpointConnectMsg : public openr_host::TCPEndpointEndsMsg<TCPEndpoint_Operation_Connect> {
+  TCPEndpointConnectMsg() {}
+  TCPEndpointConnectMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort, IPAddress _fAddress,
+                        Port _fPort)
+      : TCPEndpointEndsMsg(_module, _lAddress, _lPort, _fAddress, _fPort) {}
 };
 
 struct TCPEndpointCloseMsg : public TCPEndpointBaseMsg {
- public:
   bool abort;
   bool linger;
   int lingerTime;
   int16 queueNr;
 
- public:
-  TCPEndpointCloseMsg() : TCPEndpointBaseMsg() {}
+  TCPEndpointCloseMsg() {}
   TCPEndpointCloseMsg(antModuleRef& _module, bool _linger = false, int _lingerTime = 0, bool _abort = false,
-                      int16 _queueNr = -100);
+                      int16 _queueNr = -100)
+      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Close),
+        abort(_abort),
+        linger(_linger),
+        lingerTime(_lingerTime),
+        queueNr(_queueNr) {}
 };
 
+/* The three that name a queue and nothing else: whether to block, and whether a read or
+ * a write would block now (the answer's ready). */
 struct TCPEndpointSetBlockingModeMsg : public TCPEndpointBaseMsg {
- public:
   bool blocking;
   int16 queueNr;
 
- public:
-  TCPEndpointSetBlockingModeMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointSetBlockingModeMsg(antModuleRef& _module, bool _blocking, int16 _queueNr = 0);
+  TCPEndpointSetBlockingModeMsg() {}
+  TCPEndpointSetBlockingModeMsg(antModuleRef& _module, bool _blocking, int16 _queueNr = 0)
+      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_SetBlockingMode),
+        blocking(_blocking),
+        queueNr(_queueNr) {}
 };
 
-struct TCPEndpointReadyForReadMsg : public TCPEndpointBaseMsg {
- public:
+namespace openr_host {
+/* ReadyForRead and ReadyForWrite, which differ only in their operation. */
+template <TCPEndpointOperation kOperation>
+struct TCPEndpointReadyMsg : public TCPEndpointBaseMsg {
   boolean ready;
   int16 queueNr;
 
- public:
-  TCPEndpointReadyForReadMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointReadyForReadMsg(antModuleRef& _module, int16 _queueNr = 0);
+  TCPEndpointReadyMsg() {}
+  TCPEndpointReadyMsg(antModuleRef& _module, int16 _queueNr)
+      : TCPEndpointBaseMsg(_module, kOperation), queueNr(_queueNr) {}
+};
+}  // namespace openr_host
+
+struct TCPEndpointReadyForReadMsg
+    : public openr_host::TCPEndpointReadyMsg<TCPEndpoint_Operation_ReadyForRead> {
+  TCPEndpointReadyForReadMsg() {}
+  TCPEndpointReadyForReadMsg(antModuleRef& _module, int16 _queueNr = 0)
+      : TCPEndpointReadyMsg(_module, _queueNr) {}
 };
 
-struct TCPEndpointReadyForWriteMsg : public TCPEndpointBaseMsg {
- public:
-  boolean ready;
-  int16 queueNr;
-
- public:
-  TCPEndpointReadyForWriteMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointReadyForWriteMsg(antModuleRef& _module, int16 _queueNr = 0);
+struct TCPEndpointReadyForWriteMsg
+    : public openr_host::TCPEndpointReadyMsg<TCPEndpoint_Operation_ReadyForWrite> {
+  TCPEndpointReadyForWriteMsg() {}
+  TCPEndpointReadyForWriteMsg(antModuleRef& _module, int16 _queueNr = 0)
+      : TCPEndpointReadyMsg(_module, _queueNr) {}
 };
 
 /* Answered with both ends' addresses. */
-struct TCPEndpointAddressMsg : public TCPEndpointBaseMsg {
- public:
+struct TCPEndpointAddressMsg : public TCPEndpointBaseMsg, public openr_host::EndpointEnds {
   int16 queueNr;
-  IPAddress lAddress;
-  Port lPort;
-  IPAddress fAddress;
-  Port fPort;
 
- public:
-  TCPEndpointAddressMsg() : TCPEndpointBaseMsg() {}
-  TCPEndpointAddressMsg(antModuleRef& _module, int16 _queueNr = 0);
+  TCPEndpointAddressMsg() {}
+  TCPEndpointAddressMsg(antModuleRef& _module, int16 _queueNr = 0)
+      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Address), queueNr(_queueNr) {}
 };
-
-inline TCPEndpointBaseMsg::TCPEndpointBaseMsg(antModuleRef& _module, TCPEndpointOperation _operation)
-    : antEnvMsg(_module, _operation), error(TCP_FAIL) {}
-
-inline antError TCPEndpointBaseMsg::Reply(TCPEndpointError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
-
-inline TCPEndpointBacklogQueueMsg::TCPEndpointBacklogQueueMsg(antModuleRef& _module, int16 _backlog)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_BacklogQueues), backlog(_backlog) {}
-
-inline TCPEndpointBindMsg::TCPEndpointBindMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Bind), lAddress(_lAddress), lPort(_lPort) {}
-
-inline TCPEndpointListenMsg::TCPEndpointListenMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort,
-                                                  IPAddress _fAddress, Port _fPort)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Listen),
-      lAddress(_lAddress),
-      lPort(_lPort),
-      fAddress(_fAddress),
-      fPort(_fPort) {}
-
-inline TCPEndpointBacklogListenMsg::TCPEndpointBacklogListenMsg(antModuleRef& _module, IPAddress _lAddress,
-                                                                Port _lPort, IPAddress _fAddress, Port _fPort)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_BacklogListen),
-      lAddress(_lAddress),
-      lPort(_lPort),
-      fAddress(_fAddress),
-      fPort(_fPort) {}
-
-inline TCPEndpointAcceptMsg::TCPEndpointAcceptMsg(antModuleRef& _module)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Accept) {}
-
-inline TCPEndpointConnectMsg::TCPEndpointConnectMsg(antModuleRef& _module, IPAddress _lAddress, Port _lPort,
-                                                    IPAddress _fAddress, Port _fPort)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Connect),
-      lAddress(_lAddress),
-      lPort(_lPort),
-      fAddress(_fAddress),
-      fPort(_fPort) {}
-
-inline TCPEndpointSendMsg::TCPEndpointSendMsg(antModuleRef& _module, byte* _buffer, int _size, int16 _queueNr)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Send),
-      buffer(_buffer),
-      size(_size),
-      queueNr(_queueNr) {}
-
-inline TCPEndpointReceiveMsg::TCPEndpointReceiveMsg(antModuleRef& _module, byte* _buffer, int _sizeMin,
-                                                    int _sizeMax, int16 _queueNr)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Receive),
-      buffer(_buffer),
-      sizeMin(_sizeMin),
-      sizeMax(_sizeMax),
-      queueNr(_queueNr) {}
-
-inline TCPEndpointCloseMsg::TCPEndpointCloseMsg(antModuleRef& _module, bool _linger, int _lingerTime,
-                                                bool _abort, int16 _queueNr)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Close),
-      abort(_abort),
-      linger(_linger),
-      lingerTime(_lingerTime),
-      queueNr(_queueNr) {}
-
-inline TCPEndpointSetBlockingModeMsg::TCPEndpointSetBlockingModeMsg(antModuleRef& _module, bool _blocking,
-                                                                    int16 _queueNr)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_SetBlockingMode),
-      blocking(_blocking),
-      queueNr(_queueNr) {}
-
-inline TCPEndpointReadyForReadMsg::TCPEndpointReadyForReadMsg(antModuleRef& _module, int16 _queueNr)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_ReadyForRead), queueNr(_queueNr) {}
-
-inline TCPEndpointReadyForWriteMsg::TCPEndpointReadyForWriteMsg(antModuleRef& _module, int16 _queueNr)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_ReadyForWrite), queueNr(_queueNr) {}
-
-inline TCPEndpointAddressMsg::TCPEndpointAddressMsg(antModuleRef& _module, int16 _queueNr)
-    : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_Address), queueNr(_queueNr) {}
 
 #endif

@@ -6,6 +6,7 @@
 
 #include <IPAddress.h>
 #include <antEnvMsg.h>
+#include <openr_host/ant_msg.h>
 
 enum UDPEndpointError {
   UDP_SUCCESS = 0,
@@ -56,227 +57,154 @@ enum UDPEndpointOperation {
 
 /* As in TCPEndpointMsg.h, fields are initialised, not assigned. */
 
-struct UDPEndpointBaseMsg : public antEnvMsg {
- public:
-  UDPEndpointError error;
+OPENR_HOST_ENDPOINT_BASE_MSG(UDP);
 
- public:
-  UDPEndpointBaseMsg() : antEnvMsg(), error(UDP_FAIL) {}
-  UDPEndpointBaseMsg(antModuleRef& _module, UDPEndpointOperation _operation);
-
-  antError Reply(UDPEndpointError _error);
+namespace openr_host {
+/* Messages that differ from another only in their operation: Bind and Connect (an
+ * address and a port), ReadyForRead and ReadyForWrite (the answer's ready). */
+template <UDPEndpointOperation kOperation>
+struct UDPEndpointEndMsg : public UDPEndpointBaseMsg, public EndpointEnd {
+  UDPEndpointEndMsg() {}
+  UDPEndpointEndMsg(antModuleRef& _module, IPAddress _address, Port _port)
+      : UDPEndpointBaseMsg(_module, kOperation), EndpointEnd(_address, _port) {}
 };
 
-struct UDPEndpointBindMsg : public UDPEndpointBaseMsg {
- public:
-  IPAddress address;
-  Port port;
+/* Send and Receive: the peer's end and a buffer. */
+template <UDPEndpointOperation kOperation>
+struct UDPEndpointBufferMsg : public UDPEndpointBaseMsg, public EndpointEnd {
+  byte* buffer;
+  int size;
 
- public:
-  UDPEndpointBindMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointBindMsg(antModuleRef& _module, IPAddress _address, Port _port);
+  UDPEndpointBufferMsg() {}
+  UDPEndpointBufferMsg(antModuleRef& _module, IPAddress _address, Port _port, byte* _buffer, int _size)
+      : UDPEndpointBaseMsg(_module, kOperation), EndpointEnd(_address, _port), buffer(_buffer), size(_size) {}
+};
+
+template <UDPEndpointOperation kOperation>
+struct UDPEndpointReadyMsg : public UDPEndpointBaseMsg {
+  boolean ready;
+
+  UDPEndpointReadyMsg() {}
+  UDPEndpointReadyMsg(antModuleRef& _module) : UDPEndpointBaseMsg(_module, kOperation) {}
+};
+}  // namespace openr_host
+
+struct UDPEndpointBindMsg : public openr_host::UDPEndpointEndMsg<UDPEndpoint_Operation_Bind> {
+  UDPEndpointBindMsg() {}
+  UDPEndpointBindMsg(antModuleRef& _module, IPAddress _address, Port _port)
+      : UDPEndpointEndMsg(_module, _address, _port) {}
 };
 
 /* Fixes the peer of later sends. */
-struct UDPEndpointConnectMsg : public UDPEndpointBaseMsg {
- public:
-  IPAddress address;
-  Port port;
-
- public:
-  UDPEndpointConnectMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointConnectMsg(antModuleRef& _module, IPAddress _address, Port _port);
+struct UDPEndpointConnectMsg : public openr_host::UDPEndpointEndMsg<UDPEndpoint_Operation_Connect> {
+  UDPEndpointConnectMsg() {}
+  UDPEndpointConnectMsg(antModuleRef& _module, IPAddress _address, Port _port)
+      : UDPEndpointEndMsg(_module, _address, _port) {}
 };
 
-struct UDPEndpointSendMsg : public UDPEndpointBaseMsg {
- public:
-  IPAddress address; /* IP_ADDR_ANY and IP_PORT_ANY: the connected peer */
-  Port port;
-
-  byte* buffer;
-  int size;
-
- public:
-  UDPEndpointSendMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointSendMsg(antModuleRef& _module, byte* _buffer, int _size);
-  UDPEndpointSendMsg(antModuleRef& _module, IPAddress _address, Port _port, byte* _buffer, int _size);
+/* The address and port are the receiver's; IP_ADDR_ANY and IP_PORT_ANY: the connected
+ * peer. */
+struct UDPEndpointSendMsg : public openr_host::UDPEndpointBufferMsg<UDPEndpoint_Operation_Send> {
+  UDPEndpointSendMsg() {}
+  UDPEndpointSendMsg(antModuleRef& _module, byte* _buffer, int _size)
+      : UDPEndpointBufferMsg(_module, IP_ADDR_ANY, IP_PORT_ANY, _buffer, _size) {}
+  UDPEndpointSendMsg(antModuleRef& _module, IPAddress _address, Port _port, byte* _buffer, int _size)
+      : UDPEndpointBufferMsg(_module, _address, _port, _buffer, _size) {}
 };
 
 /* Answered with the sender's address and port. */
-struct UDPEndpointReceiveMsg : public UDPEndpointBaseMsg {
- public:
-  IPAddress address;
-  Port port;
-
-  byte* buffer;
-  int size;
-
- public:
-  UDPEndpointReceiveMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointReceiveMsg(antModuleRef& _module, byte* _buffer, int _size);
+struct UDPEndpointReceiveMsg : public openr_host::UDPEndpointBufferMsg<UDPEndpoint_Operation_Receive> {
+  UDPEndpointReceiveMsg() {}
+  UDPEndpointReceiveMsg(antModuleRef& _module, byte* _buffer, int _size)
+      : UDPEndpointBufferMsg(_module, IP_ADDR_ANY, IP_PORT_ANY, _buffer, _size) {}
 };
 
 struct UDPEndpointCloseMsg : public UDPEndpointBaseMsg {
- public:
   bool linger;
   int lingerTime;
 
- public:
-  UDPEndpointCloseMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointCloseMsg(antModuleRef& _module, bool _linger = false, int _lingerTime = 0);
+  UDPEndpointCloseMsg() {}
+  UDPEndpointCloseMsg(antModuleRef& _module, bool _linger = false, int _lingerTime = 0)
+      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Close), linger(_linger), lingerTime(_lingerTime) {}
+};
+
+struct UDPEndpointReadyForReadMsg
+    : public openr_host::UDPEndpointReadyMsg<UDPEndpoint_Operation_ReadyForRead> {
+  UDPEndpointReadyForReadMsg() {}
+  UDPEndpointReadyForReadMsg(antModuleRef& _module) : UDPEndpointReadyMsg(_module) {}
 };
 
 struct UDPEndpointSetBlockingModeMsg : public UDPEndpointBaseMsg {
- public:
   bool blocking;
 
- public:
-  UDPEndpointSetBlockingModeMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointSetBlockingModeMsg(antModuleRef& _module, bool _blocking);
+  UDPEndpointSetBlockingModeMsg() {}
+  UDPEndpointSetBlockingModeMsg(antModuleRef& _module, bool _blocking)
+      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetBlockingMode), blocking(_blocking) {}
 };
 
-struct UDPEndpointReadyForReadMsg : public UDPEndpointBaseMsg {
- public:
-  boolean ready;
-
- public:
-  UDPEndpointReadyForReadMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointReadyForReadMsg(antModuleRef& _module);
+struct UDPEndpointReadyForWriteMsg
+    : public openr_host::UDPEndpointReadyMsg<UDPEndpoint_Operation_ReadyForWrite> {
+  UDPEndpointReadyForWriteMsg() {}
+  UDPEndpointReadyForWriteMsg(antModuleRef& _module) : UDPEndpointReadyMsg(_module) {}
 };
 
-struct UDPEndpointReadyForWriteMsg : public UDPEndpointBaseMsg {
- public:
-  boolean ready;
-
- public:
-  UDPEndpointReadyForWriteMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointReadyForWriteMsg(antModuleRef& _module);
-};
-
-struct UDPEndpointAddressMsg : public UDPEndpointBaseMsg {
- public:
-  IPAddress lAddress;
-  Port lPort;
-  IPAddress fAddress;
-  Port fPort;
-
- public:
-  UDPEndpointAddressMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointAddressMsg(antModuleRef& _module);
+struct UDPEndpointAddressMsg : public UDPEndpointBaseMsg, public openr_host::EndpointEnds {
+  UDPEndpointAddressMsg() {}
+  UDPEndpointAddressMsg(antModuleRef& _module) : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Address) {}
 };
 
 /* Undoes a connect. */
 struct UDPEndpointResetConnectMsg : public UDPEndpointBaseMsg {
- public:
-  UDPEndpointResetConnectMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointResetConnectMsg(antModuleRef& _module);
+  UDPEndpointResetConnectMsg() {}
+  UDPEndpointResetConnectMsg(antModuleRef& _module)
+      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_ResetConnect) {}
 };
 
 #ifdef USE_MULTICAST
 
 struct UDPEndpointSetMulticastLoopMsg : public UDPEndpointBaseMsg {
- public:
-  UDPEndpointSetMulticastLoopMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointSetMulticastLoopMsg(antModuleRef& _module, Boolean enable);
-
   Boolean enable;
+
+  UDPEndpointSetMulticastLoopMsg() {}
+  UDPEndpointSetMulticastLoopMsg(antModuleRef& _module, Boolean _enable)
+      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetMulticastLoop), enable(_enable) {}
 };
 
 struct UDPEndpointSetMulticastTTLMsg : public UDPEndpointBaseMsg {
- public:
-  UDPEndpointSetMulticastTTLMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointSetMulticastTTLMsg(antModuleRef& _module, byte ttl);
   byte ttl;
+
+  UDPEndpointSetMulticastTTLMsg() {}
+  UDPEndpointSetMulticastTTLMsg(antModuleRef& _module, byte _ttl)
+      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetMulticastTTL), ttl(_ttl) {}
 };
 
-struct UDPEndpointAddMembershipMsg : public UDPEndpointBaseMsg {
- public:
-  UDPEndpointAddMembershipMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointAddMembershipMsg(antModuleRef& _module, IPAddress multiaddr, IPAddress interface);
-
+namespace openr_host {
+/* AddMembership and DropMembership: a group and the interface that joins or leaves it. */
+template <UDPEndpointOperation kOperation>
+struct UDPEndpointMembershipMsg : public UDPEndpointBaseMsg {
   IPAddress multiaddr;
   IPAddress interface;
+
+  UDPEndpointMembershipMsg() {}
+  UDPEndpointMembershipMsg(antModuleRef& _module, IPAddress _multiaddr, IPAddress _interface)
+      : UDPEndpointBaseMsg(_module, kOperation), multiaddr(_multiaddr), interface(_interface) {}
+};
+}  // namespace openr_host
+
+struct UDPEndpointAddMembershipMsg
+    : public openr_host::UDPEndpointMembershipMsg<UDPEndpoint_Operation_AddMembership> {
+  UDPEndpointAddMembershipMsg() {}
+  UDPEndpointAddMembershipMsg(antModuleRef& _module, IPAddress multiaddr, IPAddress interface)
+      : UDPEndpointMembershipMsg(_module, multiaddr, interface) {}
 };
 
-struct UDPEndpointDropMembershipMsg : public UDPEndpointBaseMsg {
- public:
-  UDPEndpointDropMembershipMsg() : UDPEndpointBaseMsg() {}
-  UDPEndpointDropMembershipMsg(antModuleRef& _module, IPAddress multiaddr, IPAddress interface);
-
-  IPAddress multiaddr;
-  IPAddress interface;
+struct UDPEndpointDropMembershipMsg
+    : public openr_host::UDPEndpointMembershipMsg<UDPEndpoint_Operation_DropMembership> {
+  UDPEndpointDropMembershipMsg() {}
+  UDPEndpointDropMembershipMsg(antModuleRef& _module, IPAddress multiaddr, IPAddress interface)
+      : UDPEndpointMembershipMsg(_module, multiaddr, interface) {}
 };
 
-#endif
-
-inline UDPEndpointBaseMsg::UDPEndpointBaseMsg(antModuleRef& _module, UDPEndpointOperation _operation)
-    : antEnvMsg(_module, _operation), error(UDP_FAIL) {}
-
-inline antError UDPEndpointBaseMsg::Reply(UDPEndpointError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
-
-inline UDPEndpointBindMsg::UDPEndpointBindMsg(antModuleRef& _module, IPAddress _address, Port _port)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Bind), address(_address), port(_port) {}
-
-inline UDPEndpointConnectMsg::UDPEndpointConnectMsg(antModuleRef& _module, IPAddress _address, Port _port)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Connect), address(_address), port(_port) {}
-
-inline UDPEndpointSendMsg::UDPEndpointSendMsg(antModuleRef& _module, byte* _buffer, int _size)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Send),
-      address(IP_ADDR_ANY),
-      port(IP_PORT_ANY),
-      buffer(_buffer),
-      size(_size) {}
-
-inline UDPEndpointSendMsg::UDPEndpointSendMsg(antModuleRef& _module, IPAddress _address, Port _port,
-                                              byte* _buffer, int _size)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Send),
-      address(_address),
-      port(_port),
-      buffer(_buffer),
-      size(_size) {}
-
-inline UDPEndpointReceiveMsg::UDPEndpointReceiveMsg(antModuleRef& _module, byte* _buffer, int _size)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Receive), buffer(_buffer), size(_size) {}
-
-inline UDPEndpointCloseMsg::UDPEndpointCloseMsg(antModuleRef& _module, bool _linger, int _lingerTime)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Close), linger(_linger), lingerTime(_lingerTime) {}
-
-inline UDPEndpointSetBlockingModeMsg::UDPEndpointSetBlockingModeMsg(antModuleRef& _module, bool _blocking)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetBlockingMode), blocking(_blocking) {}
-
-inline UDPEndpointReadyForReadMsg::UDPEndpointReadyForReadMsg(antModuleRef& _module)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_ReadyForRead) {}
-
-inline UDPEndpointReadyForWriteMsg::UDPEndpointReadyForWriteMsg(antModuleRef& _module)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_ReadyForWrite) {}
-
-inline UDPEndpointAddressMsg::UDPEndpointAddressMsg(antModuleRef& _module)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_Address) {}
-
-inline UDPEndpointResetConnectMsg::UDPEndpointResetConnectMsg(antModuleRef& _module)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_ResetConnect) {}
-
-#ifdef USE_MULTICAST
-inline UDPEndpointSetMulticastLoopMsg::UDPEndpointSetMulticastLoopMsg(antModuleRef& _module, Boolean _enable)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetMulticastLoop), enable(_enable) {}
-
-inline UDPEndpointSetMulticastTTLMsg::UDPEndpointSetMulticastTTLMsg(antModuleRef& _module, byte _ttl)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetMulticastTTL), ttl(_ttl) {}
-
-inline UDPEndpointAddMembershipMsg::UDPEndpointAddMembershipMsg(antModuleRef& _module, IPAddress _multiaddr,
-                                                                IPAddress _interface)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_AddMembership),
-      multiaddr(_multiaddr),
-      interface(_interface) {}
-
-inline UDPEndpointDropMembershipMsg::UDPEndpointDropMembershipMsg(antModuleRef& _module, IPAddress _multiaddr,
-                                                                  IPAddress _interface)
-    : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_DropMembership),
-      multiaddr(_multiaddr),
-      interface(_interface) {}
 #endif
 
 #ifdef DEBUG

@@ -6,6 +6,7 @@
 
 #include <antEnvBaseMsg.h>
 #include <antSharedBuffer.h>
+#include <openr_host/ant_msg.h>
 #include <string.h>
 
 /* Operations of Entry_antEnv_External (negative: the upper 16 bits belong to the selector). */
@@ -21,43 +22,39 @@ enum {
   antEnv_Operation_InitGetParam = -3
 };
 
-struct antEnvCreateEndpointMsg : public antEnvMsg {
- public:
-  antError error;
+namespace openr_host {
+/* The stack's own answers carry an antError, ANT_FAIL until it replies. */
+typedef ReplyMsg<antError, ANT_FAIL> AntReplyMsg;
+}  // namespace openr_host
+
+struct antEnvCreateEndpointMsg : public openr_host::AntReplyMsg {
   int32 protocol; /* an EndpointType_ */
   int32 poolSize;
   antModuleRef moduleRef; /* the new endpoint */
 
- public:
-  antEnvCreateEndpointMsg() : antEnvMsg() {}
-  antEnvCreateEndpointMsg(int32 _protocol, int32 _poolSize = 0);
-
-  antError Reply(antError _error);
+  antEnvCreateEndpointMsg() {}
+  antEnvCreateEndpointMsg(int32 _protocol, int32 _poolSize = 0)
+      : openr_host::AntReplyMsg(antEnv_Operation_CreateEndpoint, Entry_antEnv_External),
+        protocol(_protocol),
+        poolSize(_poolSize) {}
 };
 
-struct antEnvCreateSharedBufferMsg : public antEnvMsg {
- public:
-  antError error;
+struct antEnvCreateSharedBufferMsg : public openr_host::AntReplyMsg {
   uint32 size;
   antSharedBuffer buffer;
 
- public:
-  antEnvCreateSharedBufferMsg() : antEnvMsg() {}
-  antEnvCreateSharedBufferMsg(uint32 _size);
-
-  antError Reply(antError _error);
+  antEnvCreateSharedBufferMsg() {}
+  antEnvCreateSharedBufferMsg(uint32 _size)
+      : openr_host::AntReplyMsg(antEnv_Operation_CreateSharedBuffer, Entry_antEnv_External), size(_size) {}
 };
 
-struct antEnvDestroySharedBufferMsg : public antEnvMsg {
- public:
-  antError error;
+struct antEnvDestroySharedBufferMsg : public openr_host::AntReplyMsg {
   antSharedBuffer buffer;
 
- public:
-  antEnvDestroySharedBufferMsg() : antEnvMsg() {}
-  antEnvDestroySharedBufferMsg(antSharedBuffer& _buffer);
-
-  antError Reply(antError _error);
+  antEnvDestroySharedBufferMsg() {}
+  antEnvDestroySharedBufferMsg(antSharedBuffer& _buffer)
+      : openr_host::AntReplyMsg(antEnv_Operation_DestroySharedBuffer, Entry_antEnv_External),
+        buffer(_buffer) {}
 };
 
 /* Start-up parameters: a key and an integer or a string. */
@@ -66,8 +63,9 @@ struct antEnvDestroySharedBufferMsg : public antEnvMsg {
 
 enum { antEnv_InitParam_Int32 = -1, antEnv_InitParam_String = -2 };
 
-struct antEnvInitSetParamMsg : public antEnvMsg {
- public:
+namespace openr_host {
+/* What setting and getting a start-up parameter share: the key, the value and its type. */
+struct ParamMsg : public openr_host::AntReplyMsg {
   int32 paramType;
   char key[ANTENV_KEY_LENGTH_MAX];
   union {
@@ -75,132 +73,57 @@ struct antEnvInitSetParamMsg : public antEnvMsg {
     int32 i32;
   } value;
 
-  antError error;
+  ParamMsg() {}
+  ParamMsg(int32 _operation, const char* _key, int32 _paramType)
+      : openr_host::AntReplyMsg(_operation, Entry_antEnv_Initialize), paramType(_paramType) {
+    strncpy(key, _key, ANTENV_KEY_LENGTH_MAX);
+  }
 
- public:
-  antEnvInitSetParamMsg() : antEnvMsg() {}
-  antEnvInitSetParamMsg(const char*, int32);
-  antEnvInitSetParamMsg(const char*, const char*);
+  /* The assignment of both messages: the string only when the value is one. */
+  void CopyParam(ParamMsg& _msg) {
+    paramType = _msg.paramType;
+    strncpy(key, _msg.key, ANTENV_KEY_LENGTH_MAX);
+    if (paramType == antEnv_InitParam_Int32)
+      value.i32 = _msg.value.i32;
+    else
+      strncpy(value.str, _msg.value.str, ANTENV_VALUE_LENGTH_MAX);
+    error = _msg.error;
+    antEnvMsg::operator=(_msg);
+  }
+};
+}  // namespace openr_host
 
-  antError Reply(antError _error);
+struct antEnvInitSetParamMsg : public openr_host::ParamMsg {
+  antEnvInitSetParamMsg() {}
+  antEnvInitSetParamMsg(const char* _key, int32 _value)
+      : ParamMsg(antEnv_Operation_InitSetParam, _key, antEnv_InitParam_Int32) {
+    value.i32 = _value;
+  }
+  antEnvInitSetParamMsg(const char* _key, const char* _value)
+      : ParamMsg(antEnv_Operation_InitSetParam, _key, antEnv_InitParam_String) {
+    strncpy(value.str, _value, ANTENV_VALUE_LENGTH_MAX);
+  }
 
-  antEnvInitSetParamMsg& operator=(antEnvInitSetParamMsg& _msg);
+  antEnvInitSetParamMsg& operator=(antEnvInitSetParamMsg& _msg) {
+    CopyParam(_msg);
+    return *this;
+  }
 };
 
-struct antEnvInitGetParamMsg : public antEnvMsg {
- public:
-  int32 paramType;
-  char key[ANTENV_KEY_LENGTH_MAX];
+/* Answered with the parameter's type and value. */
+struct antEnvInitGetParamMsg : public openr_host::ParamMsg {
+  antEnvInitGetParamMsg() {}
+  antEnvInitGetParamMsg(const char* _key)
+      : ParamMsg(antEnv_Operation_InitGetParam, _key, antEnv_InitParam_Int32) {}
 
-  union {
-    char str[ANTENV_VALUE_LENGTH_MAX];
-    int32 i32;
-  } value;
-
-  antError error;
-
- public:
-  antEnvInitGetParamMsg() : antEnvMsg() {}
-  antEnvInitGetParamMsg(const char*);
-
-  antError Reply(antError _error);
-
-  antEnvInitGetParamMsg& operator=(antEnvInitGetParamMsg& _msg);
+  antEnvInitGetParamMsg& operator=(antEnvInitGetParamMsg& _msg) {
+    CopyParam(_msg);
+    return *this;
+  }
 };
 
-struct antEnvInitStartMsg : public antEnvMsg {
- public:
-  antError error;
-
- public:
-  antEnvInitStartMsg();
-
-  antError Reply(antError _error);
+struct antEnvInitStartMsg : public openr_host::AntReplyMsg {
+  antEnvInitStartMsg() : openr_host::AntReplyMsg(antEnv_Operation_InitStart, Entry_antEnv_Initialize) {}
 };
-
-inline antEnvCreateEndpointMsg::antEnvCreateEndpointMsg(int32 _protocol, int32 _poolSize)
-    : antEnvMsg(antEnv_Operation_CreateEndpoint, Entry_antEnv_External),
-      protocol(_protocol),
-      poolSize(_poolSize) {}
-
-inline antError antEnvCreateEndpointMsg::Reply(antError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
-
-inline antEnvCreateSharedBufferMsg::antEnvCreateSharedBufferMsg(uint32 _size)
-    : antEnvMsg(antEnv_Operation_CreateSharedBuffer, Entry_antEnv_External), size(_size) {}
-
-inline antError antEnvCreateSharedBufferMsg::Reply(antError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
-
-inline antEnvDestroySharedBufferMsg::antEnvDestroySharedBufferMsg(antSharedBuffer& _buffer)
-    : antEnvMsg(antEnv_Operation_DestroySharedBuffer, Entry_antEnv_External), buffer(_buffer) {}
-
-inline antError antEnvDestroySharedBufferMsg::Reply(antError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
-
-inline antEnvInitSetParamMsg::antEnvInitSetParamMsg(const char* _key, int32 _value)
-    : antEnvMsg(antEnv_Operation_InitSetParam, Entry_antEnv_Initialize), paramType(antEnv_InitParam_Int32) {
-  strncpy(key, _key, ANTENV_KEY_LENGTH_MAX);
-  value.i32 = _value;
-}
-
-inline antEnvInitSetParamMsg::antEnvInitSetParamMsg(const char* _key, const char* _value)
-    : antEnvMsg(antEnv_Operation_InitSetParam, Entry_antEnv_Initialize), paramType(antEnv_InitParam_String) {
-  strncpy(key, _key, ANTENV_KEY_LENGTH_MAX);
-  strncpy(value.str, _value, ANTENV_VALUE_LENGTH_MAX);
-}
-
-inline antError antEnvInitSetParamMsg::Reply(antError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
-
-inline antEnvInitSetParamMsg& antEnvInitSetParamMsg::operator=(antEnvInitSetParamMsg& _msg) {
-  paramType = _msg.paramType;
-  strncpy(key, _msg.key, ANTENV_KEY_LENGTH_MAX);
-  if (paramType == antEnv_InitParam_Int32)
-    value.i32 = _msg.value.i32;
-  else
-    strncpy(value.str, _msg.value.str, ANTENV_VALUE_LENGTH_MAX);
-  error = _msg.error;
-  antEnvMsg::operator=(_msg);
-  return *this;
-}
-
-inline antEnvInitGetParamMsg::antEnvInitGetParamMsg(const char* _key)
-    : antEnvMsg(antEnv_Operation_InitGetParam, Entry_antEnv_Initialize) {
-  strncpy(key, _key, ANTENV_KEY_LENGTH_MAX);
-}
-
-inline antError antEnvInitGetParamMsg::Reply(antError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
-
-inline antEnvInitGetParamMsg& antEnvInitGetParamMsg::operator=(antEnvInitGetParamMsg& _msg) {
-  paramType = _msg.paramType;
-  strncpy(key, _msg.key, ANTENV_KEY_LENGTH_MAX);
-  if (paramType == antEnv_InitParam_Int32)
-    value.i32 = _msg.value.i32;
-  else
-    strncpy(value.str, _msg.value.str, ANTENV_VALUE_LENGTH_MAX);
-  error = _msg.error;
-  antEnvMsg::operator=(_msg);
-  return *this;
-}
-
-inline antEnvInitStartMsg::antEnvInitStartMsg()
-    : antEnvMsg(antEnv_Operation_InitStart, Entry_antEnv_Initialize) {}
-
-inline antError antEnvInitStartMsg::Reply(antError _error) {
-  error = _error;
-  return antEnvMsg::Reply();
-}
 
 #endif

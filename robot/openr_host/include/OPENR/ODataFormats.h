@@ -121,6 +121,48 @@ struct ODataVectorInfo {
   byte optional[odataOPTIONAL_MAX];
 };
 
+/* ---- What the vectors share ---- */
+
+namespace openr_host {
+
+/* A vector: its ODataVectorInfo, then its entries (N, or as many as vectorInfo says,
+ * past the end of info). */
+template <class Info, size_t N = 1>
+struct InfoArray {
+  ODataVectorInfo vectorInfo;
+  Info info[N];
+
+  Info* GetInfo(int index) { return &info[index]; }
+};
+
+/* A vector whose entries' data stand dataOffset bytes from its start. */
+template <class Info, class Data>
+struct InfoVector : public InfoArray<Info> {
+  void SetNumData(size_t ndata) { this->vectorInfo.numData = ndata; }
+  Data* GetData(int index) { return (Data*)((byte*)&this->vectorInfo + this->info[index].dataOffset); }
+};
+
+/* An entry of a command or a sensor frame vector: which primitive, what kind of data,
+ * how many frames (frameNumber: the first's). 32 bytes on the robot. */
+struct FramesInfo {
+  ODataType type;
+  OPrimitiveID primitiveID;
+  longword frameNumber;
+  size_t numFrames;
+  size_t frameSize;
+  size_t dataOffset;
+  size_t dataSize;
+  longword padding[1];
+
+  void Set(ODataType t, OPrimitiveID id, size_t nframes) {
+    type = t;
+    primitiveID = id;
+    numFrames = nframes;
+  }
+};
+
+}  // namespace openr_host
+
 /* ---- Commands ---- */
 
 /* A command entry holds up to this many frames of 8 ms. */
@@ -219,24 +261,8 @@ struct ORawLEDCommandValue {
   void Set(word sig) { signal = sig; }
 };
 
-/* One entry of a command vector: which primitive, what kind of command, how many
- * frames. 32 bytes on the robot. */
-struct OCommandInfo {
-  ODataType type;
-  OPrimitiveID primitiveID;
-  longword frameNumber;
-  size_t numFrames;
-  size_t frameSize;
-  size_t dataOffset;
-  size_t dataSize;
-  longword padding[1];
-
-  void Set(ODataType t, OPrimitiveID id, size_t nframes) {
-    type = t;
-    primitiveID = id;
-    numFrames = nframes;
-  }
-};
+/* One entry of a command vector. */
+struct OCommandInfo : public openr_host::FramesInfo {};
 
 /* The frames of one command entry, 128 bytes. */
 struct OCommandData {
@@ -244,14 +270,7 @@ struct OCommandData {
 };
 
 /* What an object sends to the effector. */
-struct OCommandVectorData {
-  ODataVectorInfo vectorInfo;
-  OCommandInfo info[1];
-
-  void SetNumData(size_t ndata) { vectorInfo.numData = ndata; }
-  OCommandInfo* GetInfo(int index) { return &info[index]; }
-  OCommandData* GetData(int index) { return (OCommandData*)((byte*)&vectorInfo + info[index].dataOffset); }
-};
+struct OCommandVectorData : public openr_host::InfoVector<OCommandInfo, OCommandData> {};
 
 /* ---- Sensors ---- */
 
@@ -330,23 +349,8 @@ struct OJointValue {
   }
 };
 
-/* One entry of a sensor frame vector. 32 bytes on the robot. */
-struct OSensorFrameInfo {
-  ODataType type;
-  OPrimitiveID primitiveID;
-  longword frameNumber; /* of the entry's first frame */
-  size_t numFrames;
-  size_t frameSize;
-  size_t dataOffset;
-  size_t dataSize;
-  longword padding[1];
-
-  void Set(ODataType t, OPrimitiveID id, size_t nframes) {
-    type = t;
-    primitiveID = id;
-    numFrames = nframes;
-  }
-};
+/* One entry of a sensor frame vector. */
+struct OSensorFrameInfo : public openr_host::FramesInfo {};
 
 /* The frames of one sensor entry, 256 bytes. */
 struct OSensorFrameData {
@@ -354,16 +358,7 @@ struct OSensorFrameData {
 };
 
 /* What the robot sends an object each sensor period. */
-struct OSensorFrameVectorData {
-  ODataVectorInfo vectorInfo;
-  OSensorFrameInfo info[1];
-
-  void SetNumData(size_t ndata) { vectorInfo.numData = ndata; }
-  OSensorFrameInfo* GetInfo(int index) { return &info[index]; }
-  OSensorFrameData* GetData(int index) {
-    return (OSensorFrameData*)((byte*)&vectorInfo + info[index].dataOffset);
-  }
-};
+struct OSensorFrameVectorData : public openr_host::InfoVector<OSensorFrameInfo, OSensorFrameData> {};
 
 /* ---- Sound ---- */
 
@@ -407,14 +402,7 @@ struct OSoundSampleStereo16 {
 };
 
 /* What an object plays on the speaker, and what the microphone sends. */
-struct OSoundVectorData {
-  ODataVectorInfo vectorInfo;
-  OSoundInfo info[1];
-
-  void SetNumData(size_t ndata) { vectorInfo.numData = ndata; }
-  OSoundInfo* GetInfo(int index) { return &info[index]; }
-  byte* GetData(int index) { return ((byte*)&vectorInfo + info[index].dataOffset); }
-};
+struct OSoundVectorData : public openr_host::InfoVector<OSoundInfo, byte> {};
 
 /* ---- Camera ---- */
 
@@ -431,14 +419,10 @@ struct OFbkImageInfo {
 };
 
 /* What the camera sends: one entry per layer (H, M, L, C). */
-struct OFbkImageVectorData {
-  ODataVectorInfo vectorInfo;
-  OFbkImageInfo info[1];
-
+struct OFbkImageVectorData : public openr_host::InfoArray<OFbkImageInfo> {
   void SetPrimitiveID(OPrimitiveID primitiveID) {
     for (size_t i = 0; i < vectorInfo.numData; i++) info[i].primitiveID = primitiveID;
   }
-  OFbkImageInfo* GetInfo(int index) { return &info[index]; }
   byte* GetData(int index) { return ((byte*)&vectorInfo + info[index].dataOffset); }
 };
 
@@ -499,12 +483,8 @@ struct OCdtInfo {
 };
 
 /* The tables an object gives the camera with OPENR::SetCdtVectorData. */
-struct OCdtVectorData {
-  ODataVectorInfo vectorInfo;
-  OCdtInfo info[ocdtNUM_CHANNELS];
-
+struct OCdtVectorData : public openr_host::InfoArray<OCdtInfo, ocdtNUM_CHANNELS> {
   void SetNumData(size_t ndata) { vectorInfo.numData = ndata; }
-  OCdtInfo* GetInfo(int index) { return &info[index]; }
 };
 
 /* ---- The robot's design ---- */
@@ -520,12 +500,7 @@ struct OPrimitiveInfo {
   char locator[ovrPATH_MAX + 1];
 };
 
-struct OPrimitiveMapData {
-  ODataVectorInfo vectorInfo;
-  OPrimitiveInfo info[1];
-
-  OPrimitiveInfo* GetInfo(int index) { return &info[index]; }
-};
+struct OPrimitiveMapData : public openr_host::InfoArray<OPrimitiveInfo> {};
 
 /* One CPC of the tree. 12 bytes. */
 struct OCPCInfo {
@@ -536,11 +511,6 @@ struct OCPCInfo {
   word numReceptors;
 };
 
-struct OCPCTreeData {
-  ODataVectorInfo vectorInfo;
-  OCPCInfo info[1];
-
-  OCPCInfo* GetInfo(int index) { return &info[index]; }
-};
+struct OCPCTreeData : public openr_host::InfoArray<OCPCInfo> {};
 
 #endif

@@ -57,6 +57,28 @@ const OMessageType omsgBOOT_CONDITION = OMessageRoboticBase + 14;
 const OMessageType omsgBMN_MODE = OMessageRoboticBase + 15;
 const OMessageType omsgBMN_SPECIAL_MODE = OMessageRoboticBase + 16;
 
+/* The messages of one field besides msgType: the default constructor gives the field
+ * `unset`, the other takes it. */
+#define OPENR_HOST_VALUE_MESSAGE(Name, kType, Type, field, unset) \
+  struct Name {                                                   \
+    OMessageType msgType;                                         \
+    Type field;                                                   \
+                                                                  \
+    Name() : msgType(kType), field(unset) {}                      \
+    Name(Type _##field) : msgType(kType), field(_##field) {}      \
+  }
+
+/* The answers that carry an id and its status (memory regions, MW information). */
+#define OPENR_HOST_ID_STATUS_MESSAGE(Name, kType, IdType, idField)         \
+  struct Name {                                                            \
+    OMessageType msgType;                                                  \
+    IdType idField;                                                        \
+    OStatus status;                                                        \
+                                                                           \
+    Name() : msgType(kType) {}                                             \
+    Name(IdType id, OStatus s) : msgType(kType), idField(id), status(s) {} \
+  }
+
 /* ---- System messages ---- */
 
 struct ONullMessage {
@@ -65,21 +87,9 @@ struct ONullMessage {
   ONullMessage() : msgType(omsgNULL) {}
 };
 
-struct OsErrorMessage {
-  OMessageType msgType;
-  sError error;
+OPENR_HOST_VALUE_MESSAGE(OsErrorMessage, omsgSYS_ERROR, sError, error, sUNDEF);
 
-  OsErrorMessage() : msgType(omsgSYS_ERROR), error(sUNDEF) {}
-  OsErrorMessage(sError err) : msgType(omsgSYS_ERROR), error(err) {}
-};
-
-struct OStatusMessage {
-  OMessageType msgType;
-  OStatus status;
-
-  OStatusMessage() : msgType(omsgOSTATUS), status(oUNDEF) {}
-  OStatusMessage(OStatus s) : msgType(omsgOSTATUS), status(s) {}
-};
+OPENR_HOST_VALUE_MESSAGE(OStatusMessage, omsgOSTATUS, OStatus, status, oUNDEF);
 
 /* A lifecycle call: the reason and up to oreasonPARAM_MAX_SIZE bytes of parameter. */
 struct OReasonMessage {
@@ -94,13 +104,7 @@ struct OReasonMessage {
   }
 };
 
-struct OOIDMessage {
-  OMessageType msgType;
-  OID oid;
-
-  OOIDMessage() : msgType(omsgOID) {}
-  OOIDMessage(OID o) : msgType(omsgOID), oid(o) {}
-};
+OPENR_HOST_VALUE_MESSAGE(OOIDMessage, omsgOID, OID, oid, OID());
 
 struct OSystemObjectInfoMessage {
   OMessageType msgType;
@@ -151,24 +155,9 @@ struct OServiceBindingMessage {
   }
 };
 
-struct OMemoryRegionIDMessage {
-  OMessageType msgType;
-  MemoryRegionID memID;
-  OStatus status;
+OPENR_HOST_ID_STATUS_MESSAGE(OMemoryRegionIDMessage, omsgMEMORY_REGION_ID, MemoryRegionID, memID);
 
-  OMemoryRegionIDMessage() : msgType(omsgMEMORY_REGION_ID) {}
-  OMemoryRegionIDMessage(MemoryRegionID id, OStatus s)
-      : msgType(omsgMEMORY_REGION_ID), memID(id), status(s) {}
-};
-
-struct OMWInfoIDMessage {
-  OMessageType msgType;
-  MWIID mwiID;
-  OStatus status;
-
-  OMWInfoIDMessage() : msgType(omsgMWINFO_ID) {}
-  OMWInfoIDMessage(MWIID id, OStatus s) : msgType(omsgMWINFO_ID), mwiID(id), status(s) {}
-};
+OPENR_HOST_ID_STATUS_MESSAGE(OMWInfoIDMessage, omsgMWINFO_ID, MWIID, mwiID);
 
 struct OSyslogMessage {
   OMessageType msgType;
@@ -208,21 +197,10 @@ struct ODesignDataMessage {
       : msgType(omsgDESIGN_DATA), dataID(id), size(sz), status(st) {}
 };
 
-struct OFatalMessage {
-  OMessageType msgType;
-  OFatal fatal;
+OPENR_HOST_VALUE_MESSAGE(OFatalMessage, omsgFATAL, OFatal, fatal, ofatalUNDEF);
 
-  OFatalMessage() : msgType(omsgFATAL), fatal(ofatalUNDEF) {}
-  OFatalMessage(OFatal f) : msgType(omsgFATAL), fatal(f) {}
-};
-
-struct OMemoryStickStatusMessage {
-  OMessageType msgType;
-  OMemoryStickStatus status;
-
-  OMemoryStickStatusMessage() : msgType(omsgMEMORY_STICK), status(omemorystickUNDEF) {}
-  OMemoryStickStatusMessage(OMemoryStickStatus st) : msgType(omsgMEMORY_STICK), status(st) {}
-};
+OPENR_HOST_VALUE_MESSAGE(OMemoryStickStatusMessage, omsgMEMORY_STICK, OMemoryStickStatus, status,
+                         omemorystickUNDEF);
 
 /* ---- Robot messages ---- */
 
@@ -303,13 +281,7 @@ struct OTimeMessage {
   OTimeMessage(sbyte timeDif) : msgType(omsgTIME), time(0, timeDif) {}
 };
 
-struct OVolumeMessage {
-  OMessageType msgType;
-  byte volume;
-
-  OVolumeMessage() : msgType(omsgVOLUME) {}
-  OVolumeMessage(byte v) : msgType(omsgVOLUME), volume(v) {}
-};
+OPENR_HOST_VALUE_MESSAGE(OVolumeMessage, omsgVOLUME, byte, volume, 0);
 
 struct OPowerStatusMessage {
   OMessageType msgType;
@@ -324,37 +296,13 @@ struct OPowerStatusMessage {
                     current, timeDif, volume) {}
 };
 
-struct OMotorPowerMessage {
-  OMessageType msgType;
-  bool motorPower;
+OPENR_HOST_VALUE_MESSAGE(OMotorPowerMessage, omsgMOTOR_POWER, bool, motorPower, false);
 
-  OMotorPowerMessage() : msgType(omsgMOTOR_POWER), motorPower(false) {}
-  OMotorPowerMessage(bool mp) : msgType(omsgMOTOR_POWER), motorPower(mp) {}
-};
+OPENR_HOST_VALUE_MESSAGE(OPlungerMessage, omsgPLUNGER, bool, plunger, false);
 
-struct OPlungerMessage {
-  OMessageType msgType;
-  bool plunger;
+OPENR_HOST_VALUE_MESSAGE(OBmnModeMessage, omsgBMN_MODE, word, bmnMode, 0);
 
-  OPlungerMessage() : msgType(omsgPLUNGER), plunger(false) {}
-  OPlungerMessage(bool plng) : msgType(omsgPLUNGER), plunger(plng) {}
-};
-
-struct OBmnModeMessage {
-  OMessageType msgType;
-  word bmnMode;
-
-  OBmnModeMessage() : msgType(omsgBMN_MODE), bmnMode(0) {}
-  OBmnModeMessage(word mode) : msgType(omsgBMN_MODE), bmnMode(mode) {}
-};
-
-struct OBmnSpecialModeMessage {
-  OMessageType msgType;
-  byte bmnSpecialMode;
-
-  OBmnSpecialModeMessage() : msgType(omsgBMN_SPECIAL_MODE), bmnSpecialMode(0) {}
-  OBmnSpecialModeMessage(byte specialMode) : msgType(omsgBMN_SPECIAL_MODE), bmnSpecialMode(specialMode) {}
-};
+OPENR_HOST_VALUE_MESSAGE(OBmnSpecialModeMessage, omsgBMN_SPECIAL_MODE, byte, bmnSpecialMode, 0);
 
 struct OBootConditionMessage {
   OMessageType msgType;
@@ -410,5 +358,8 @@ struct OStationRegisterMessage {
   OStationRegisterMessage(byte ad, longword dt) : msgType(omsgSTATION_REGISTER), addr(ad), data(dt) {}
   OStationRegisterMessage(byte ad) : msgType(omsgSTATION_REGISTER), addr(ad), data(0) {}
 };
+
+#undef OPENR_HOST_VALUE_MESSAGE
+#undef OPENR_HOST_ID_STATUS_MESSAGE
 
 #endif
