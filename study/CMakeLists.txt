@@ -34,7 +34,7 @@ klopfdog_warnings(klopfdog_study)
 
 # The simulated dog as a trial's arena: in process with the brain runner, or on the LCM
 # channels with the body loop and a `klopfdog brain` process.
-add_library(klopfdog_study_sim STATIC sim/sim_arena.cpp sim/bridge_arena.cpp)
+add_library(klopfdog_study_sim STATIC sim/sim_arena.cpp sim/bridge_arena.cpp sim/simulated_hands.cpp)
 target_link_libraries(klopfdog_study_sim PUBLIC klopfdog_study klopfdog_sim_body
                       PRIVATE klopfdog_brain_node klopfdog_bridge klopfdog_brain_config yaml-cpp)
 klopfdog_warnings(klopfdog_study_sim)

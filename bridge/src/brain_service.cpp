@@ -2,26 +2,25 @@
 
 namespace klopfdog::bridge {
 
-BrainService::BrainService(Transport& transport, const Channels& channels, const core::BrainConfig& config,
-                           Hooks hooks)
+template <class Brain>
+BrainService::BrainService(Transport& transport, const Channels& channels, Hooks hooks, const Brain& brain)
     : transport_(transport),
       channels_(channels),
       hooks_(std::move(hooks)),
       publisher_(transport),
       sink_(publisher_, channels),
-      runner_(config, sink_) {
+      runner_(brain, sink_) {
   subscribe();
 }
 
+BrainService::BrainService(Transport& transport, const Channels& channels, const core::BrainConfig& config,
+                           Hooks hooks)
+    : BrainService(transport, channels, std::move(hooks), config) {}
+
+// A study brain says what it runs as soon as it starts.
 BrainService::BrainService(Transport& transport, const Channels& channels, const core::StudySets& sets,
                            Hooks hooks)
-    : transport_(transport),
-      channels_(channels),
-      hooks_(std::move(hooks)),
-      publisher_(transport),
-      sink_(publisher_, channels),
-      runner_(sets, sink_) {
-  subscribe();
+    : BrainService(transport, channels, std::move(hooks), sets) {
   publisher_.publish(channels_.brain_installed, *runner_.announcement());
 }
 

@@ -1,4 +1,5 @@
 #include "klopfdog/study/bridge_arena.hpp"
+#include "klopfdog/study/simulated_hands.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -115,17 +116,7 @@ struct BridgeArena::Parts {
     }
   }
 
-  // The ground truth the study asks of the dog.
-  void observe() {
-    const auto truth = body.ground_truth();
-    auto& o = observation;
-    o.time_s = truth.time_s - start_time_s;
-    o.x_m = truth.torso.position.x;
-    o.y_m = truth.torso.position.y;
-    o.heading_rad = std::atan2(truth.torso.rotation[3], truth.torso.rotation[0]);
-    o.fallen = body.health() == hal::Health::kFault;
-    o.ball_m = {truth.ball_position.x, truth.ball_position.y, truth.ball_position.z};
-  }
+  void observe() { observe_truth(body, start_time_s, observation); }
 
   BridgeArenaConfig config;
   sim::SimBody body;
@@ -136,8 +127,7 @@ struct BridgeArena::Parts {
   std::vector<std::string> actions;
   std::vector<double> inputs, activities, weights;
   Observation observation;
-  BallPlacement ball;
-  bool ball_follows = false;
+  SimulatedHands hands;
   bool stepped = false;
   int selected = -1;
   double start_time_s = 0.0;
@@ -169,20 +159,8 @@ BridgeArena::~BridgeArena() {
   std::filesystem::remove(p.log_path, ignored);
 }
 
-void BridgeArena::press(hal::TouchSensor t) { parts_->body.trainer().press(t); }
-void BridgeArena::release(hal::TouchSensor t) { parts_->body.trainer().release(t); }
-void BridgeArena::hold_hand_at_chest() { parts_->body.trainer().hold_hand_at_chest(); }
-void BridgeArena::remove_hand() { parts_->body.trainer().remove_hand(); }
-void BridgeArena::show_ball(const BallPlacement& b) {
-  parts_->ball = b;
-  parts_->ball_follows = b.follow;
-  parts_->body.trainer().show_ball_in_front(b.ahead_m, b.left_m, b.height_m);
-  parts_->observe();
-}
-void BridgeArena::hide_ball() {
-  parts_->ball_follows = false;
-  parts_->body.trainer().hide_ball();
-  parts_->observe();
+void BridgeArena::act(const TrainerAct& act) {
+  if (parts_->hands.act(parts_->body.trainer(), act)) observe_ball(parts_->body, parts_->observation);
 }
 void BridgeArena::install_brain(const core::BrainConfig&) {
   throw std::logic_error("a brain over LCM swaps its sets as a study brain, on BRAIN_SELECT");
@@ -191,7 +169,7 @@ void BridgeArena::install_brain(const core::BrainConfig&) {
 const Observation& BridgeArena::advance() {
   auto& p = *parts_;
   auto& o = p.observation;
-  if (p.ball_follows) p.body.trainer().show_ball_in_front(p.ball.ahead_m, p.ball.left_m, p.ball.height_m);
+  p.hands.hold_ball_in_front(p.body.trainer());
   p.stepped = false;
   if (!p.loop.step()) {
     o.fallen = p.body.health() == hal::Health::kFault;

@@ -48,7 +48,8 @@ SimArena::SimArena(const SimArenaConfig& config)
   name_actions();
   start_simulated_dog(*body_);  // an arena without a running dog cannot be: it throws the reason
   start_time_s_ = body_->ground_truth().time_s;
-  observe_truth();  // the first update is the first advance(), so a session log sees every one
+  observe_truth(*body_, start_time_s_,
+                observation_);  // the first update is the first advance(), so a session log sees every one
 }
 
 SimArena::~SimArena() = default;
@@ -69,27 +70,8 @@ bool SimArena::record(ChannelRecorder* recorder) {
   return true;
 }
 
-void SimArena::press(hal::TouchSensor touch) { body_->trainer().press(touch); }
-void SimArena::release(hal::TouchSensor touch) { body_->trainer().release(touch); }
-void SimArena::hold_hand_at_chest() { body_->trainer().hold_hand_at_chest(); }
-void SimArena::remove_hand() { body_->trainer().remove_hand(); }
-void SimArena::hide_ball() {
-  ball_follows_ = false;
-  body_->trainer().hide_ball();
-  see_the_ball();
-}
-
-void SimArena::show_ball(const BallPlacement& placement) {
-  ball_ = placement;
-  ball_follows_ = placement.follow;
-  body_->trainer().show_ball_in_front(placement.ahead_m, placement.left_m, placement.height_m);
-  see_the_ball();
-}
-
-// Where the trainer's hand put the ball, for what they record of it.
-void SimArena::see_the_ball() {
-  const auto& at = body_->ground_truth().ball_position;
-  observation_.ball_m = {at.x, at.y, at.z};
+void SimArena::act(const TrainerAct& act) {
+  if (hands_.act(body_->trainer(), act)) observe_ball(*body_, observation_);
 }
 
 double SimArena::activity(int neuron) const { return brain_.active().network().activity(neuron); }
@@ -102,7 +84,7 @@ double SimArena::brain_input(int input) const {
 
 // sensors -> HAL -> bridge -> brain -> action, in process.
 const Observation& SimArena::advance() {
-  if (ball_follows_) body_->trainer().show_ball_in_front(ball_.ahead_m, ball_.left_m, ball_.height_m);
+  hands_.hold_ball_in_front(body_->trainer());
   if (!body_->read_update(sensors_)) {
     observation_.fallen = body_->health() == hal::Health::kFault;
     observation_.time_s += 0.032;  // a stopped body still lets the trainer's clock run
@@ -122,17 +104,7 @@ void SimArena::observe(const hal::SensorUpdate& update) {
   observation_.utime = update.utime;
   observation_.posture = update.posture;
   observation_.body_action = update.action;
-  observe_truth();
-}
-
-void SimArena::observe_truth() {
-  const auto truth = body_->ground_truth();
-  observation_.time_s = truth.time_s - start_time_s_;
-  observation_.x_m = truth.torso.position.x;
-  observation_.y_m = truth.torso.position.y;
-  observation_.heading_rad = std::atan2(truth.torso.rotation[3], truth.torso.rotation[0]);
-  observation_.fallen = body_->health() == hal::Health::kFault;
-  see_the_ball();
+  observe_truth(*body_, start_time_s_, observation_);
 }
 
 }  // namespace klopfdog::study

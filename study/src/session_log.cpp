@@ -70,6 +70,18 @@ class LogWriter {
   long long failures_ = 0;
 };
 
+std::int8_t kind_of(TrainerAct::Kind kind) {
+  switch (kind) {
+    case TrainerAct::Kind::kPress: return lcmt_trainer_command::KIND_PRESS;
+    case TrainerAct::Kind::kRelease: return lcmt_trainer_command::KIND_RELEASE;
+    case TrainerAct::Kind::kHandAtChest: return lcmt_trainer_command::KIND_HAND_AT_CHEST;
+    case TrainerAct::Kind::kHandAway: return lcmt_trainer_command::KIND_HAND_AWAY;
+    case TrainerAct::Kind::kShowBall: return lcmt_trainer_command::KIND_SHOW_BALL;
+    case TrainerAct::Kind::kHideBall: return lcmt_trainer_command::KIND_HIDE_BALL;
+  }
+  return lcmt_trainer_command::KIND_HAND_AWAY;
+}
+
 }  // namespace
 
 struct SessionLog::Parts final : ChannelRecorder {
@@ -92,16 +104,16 @@ struct SessionLog::Parts final : ChannelRecorder {
 
 SessionLog::SessionLog(const std::string& path, Arena& arena, const std::string& dog,
                        const std::string& about)
-    : arena_(arena), parts_(std::make_unique<Parts>(path, dog)) {
-  if (!arena_.record(parts_.get()))
+    : ArenaWrapper(arena), parts_(std::make_unique<Parts>(path, dog)) {
+  if (!inner_.record(parts_.get()))
     throw std::invalid_argument("this arena's messages cannot be recorded here");
   if (!about.empty()) mark(about);
 }
 
-SessionLog::~SessionLog() { arena_.record(nullptr); }
+SessionLog::~SessionLog() { inner_.record(nullptr); }
 
 void SessionLog::finish() {
-  arena_.record(nullptr);
+  inner_.record(nullptr);
   parts_->log.finish();
 }
 
@@ -122,34 +134,17 @@ void SessionLog::trainer(int kind, const std::string& sensor) {
   m.kind = static_cast<int8_t>(kind);
   m.sensor = sensor;
   const bool shown = kind == lcmt_trainer_command::KIND_SHOW_BALL;
-  const auto& ball = arena_.observation().ball_m;
+  const auto& ball = inner_.observation().ball_m;
   for (int k = 0; k < 3; ++k) m.ball_position[k] = shown ? ball[static_cast<std::size_t>(k)] : 0.0;
   parts_->log.write(parts_->channels.trainer_command, m);
 }
 
-void SessionLog::press(hal::TouchSensor t) {
-  arena_.press(t);
-  trainer(lcmt_trainer_command::KIND_PRESS, hal::touch_sensor_name(t));
-}
-void SessionLog::release(hal::TouchSensor t) {
-  arena_.release(t);
-  trainer(lcmt_trainer_command::KIND_RELEASE, hal::touch_sensor_name(t));
-}
-void SessionLog::hold_hand_at_chest() {
-  arena_.hold_hand_at_chest();
-  trainer(lcmt_trainer_command::KIND_HAND_AT_CHEST, "");
-}
-void SessionLog::remove_hand() {
-  arena_.remove_hand();
-  trainer(lcmt_trainer_command::KIND_HAND_AWAY, "");
-}
-void SessionLog::show_ball(const BallPlacement& placement) {
-  arena_.show_ball(placement);
-  trainer(lcmt_trainer_command::KIND_SHOW_BALL, "");
-}
-void SessionLog::hide_ball() {
-  arena_.hide_ball();
-  trainer(lcmt_trainer_command::KIND_HIDE_BALL, "");
+// The act as the body would hear it from a trainer on TRAINER_COMMAND.
+void SessionLog::act(const TrainerAct& act) {
+  inner_.act(act);
+  using Kind = TrainerAct::Kind;
+  const bool touch = act.kind == Kind::kPress || act.kind == Kind::kRelease;
+  trainer(kind_of(act.kind), touch ? hal::touch_sensor_name(act.touch) : "");
 }
 
 }  // namespace klopfdog::study

@@ -40,9 +40,6 @@ constexpr const char* kUsage =
     "  --lie        the dog starts lying down\n";
 std::string usage() { return std::string(kUsage) + body::kErs7Usage; }
 
-volatile std::sig_atomic_t stop_requested = 0;
-void request_stop(int) { stop_requested = 1; }
-
 struct Options {
   bridge::Pace pace = bridge::Pace::kLockstep;
   double seconds = 0.0;
@@ -120,10 +117,10 @@ int run_loop(const Options& options, Backend& backend, bridge::Transport& transp
                         backend.hooks);
   const auto start = std::chrono::steady_clock::now();
   const double end_s = options.seconds > 0 ? backend.time_s() + options.seconds : 0.0;
-  for (long long n = 1; !stop_requested; ++n) {
+  for (long long n = 1; !cli::stop_requested; ++n) {
     if (end_s > 0 && backend.time_s() >= end_s - 1e-9) break;
     loop.step();
-    loop.pace(start, n, &stop_requested);
+    loop.pace(start, n, &cli::stop_requested);
   }
   loop.publish_heartbeat("shutting down", lcmt_heartbeat::STATE_SHUTTING_DOWN);
   return backend.body.health() == hal::Health::kFault ? cli::kExitFailure : cli::kExitOk;
@@ -168,8 +165,7 @@ int run_body(const Options& options) {
     if (const hal::Result result = (body.*transition)(); !result.ok())
       throw std::runtime_error("the body did not start: " + result.reason);
   }
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  cli::stop_on_signals();
   const int code = run_loop(options, *backend, transport);
   if (const hal::Result result = body.shutdown(); !result.ok())
     throw std::runtime_error("the body did not shut down: " + result.reason);

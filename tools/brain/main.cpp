@@ -42,9 +42,6 @@ constexpr const char* kUsage =
     "  --check          with --replay: compare the brain states and action commands with those in the log,\n"
     "                   bit for bit (a log without sensor frames or brain states fails)\n";
 
-volatile std::sig_atomic_t stop_requested = 0;
-void request_stop(int) { stop_requested = 1; }
-
 struct Options {
   std::string config_path;
   std::string study_sets_path;
@@ -153,7 +150,7 @@ int serve(bridge::BrainService& service, WeightsSaver& saver) {
                brain.network().neurons(),
                service.runner().is_study_brain() ? ", study sets on BRAIN_SELECT" : "");
   service.heartbeat(lcmt_heartbeat::STATE_STARTING);
-  while (!stop_requested) {
+  while (!cli::stop_requested) {
     if (!service.handle(static_cast<int>(bridge::kIdleHeartbeat.count()))) {
       std::fprintf(stderr, "klopfdog brain: LCM failed on %s\n", service.transport().url().c_str());
       service.heartbeat(lcmt_heartbeat::STATE_FAULT);
@@ -243,8 +240,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "klopfdog brain: starting from the weights in %s\n", options.weights_path.c_str());
     }
     return [options, config, sets, start_from_weights] {
-      std::signal(SIGINT, request_stop);
-      std::signal(SIGTERM, request_stop);
+      cli::stop_on_signals();
       const auto* brain = config ? &*config : nullptr;
       const auto* study = sets ? &*sets : nullptr;
       if (!options.replay_log.empty()) return replay(options, brain, study);

@@ -5,6 +5,14 @@
 
 namespace klopfdog::cli {
 
+volatile std::sig_atomic_t stop_requested = 0;
+
+void stop_on_signals() noexcept {
+  const auto request_stop = [](int) { stop_requested = 1; };
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+}
+
 Arguments::Arguments(int argc, char** argv) : program_(argc > 0 ? argv[0] : "klopfdog") {
   for (int i = 1; i < argc; ++i) words_.emplace_back(argv[i]);
 }

@@ -2,6 +2,7 @@
 // codes every command uses.
 #pragma once
 
+#include <csignal>
 #include <functional>
 #include <string>
 #include <vector>
@@ -33,6 +34,12 @@ class UsageError : public std::exception {
  private:
   std::string message_;
 };
+
+// SIGINT and SIGTERM ask a long-running command to stop: it finishes the step it is
+// in and ends cleanly (logs closed, weights saved), as Ctrl-C and a service manager expect.
+void stop_on_signals() noexcept;
+// Set once SIGINT or SIGTERM arrived after stop_on_signals().
+extern volatile std::sig_atomic_t stop_requested;
 
 // What a command does once its arguments and inputs have been read.
 using Job = std::function<int()>;

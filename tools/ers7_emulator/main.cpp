@@ -98,9 +98,6 @@ struct Options {
   double png_every = 1.0;
 };
 
-volatile std::sig_atomic_t stop_requested = 0;
-void request_stop(int) { stop_requested = 1; }
-
 Options parse(cli::Arguments& args) {
   Options o;
   o.memory_stick = args.option("memory-stick", o.memory_stick);
@@ -305,7 +302,7 @@ std::vector<double> run_cycles(const Options& o, openr_host::Runtime& runtime, s
   lateness_ms.reserve(cycles > 0 ? static_cast<std::size_t>(cycles) : 1u << 20);
   std::string trainer_pending;
   auto next = Clock::now();
-  for (long i = 0; (cycles < 0 || i < cycles) && !stop_requested && !runtime.shutdown_requested(); ++i) {
+  for (long i = 0; (cycles < 0 || i < cycles) && !cli::stop_requested && !runtime.shutdown_requested(); ++i) {
     if (o.trainer_stdin) read_trainer_lines(world.trainer(), runtime, trainer_pending);
     const double late = std::chrono::duration<double, std::milli>(Clock::now() - next).count();
     if (lateness_ms.size() < lateness_ms.capacity()) lateness_ms.push_back(std::max(0.0, late));
@@ -338,8 +335,7 @@ int run(Prepared& prepared) {
   for (const openr_host::ObjectType* type : stick.types()) runtime.add_object(*type);
   Recorders recorders(o, runtime);
   runtime.boot();
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  cli::stop_on_signals();
   runtime.poll_network(0);  // the objects' listens go out: the endpoints bind
   if (const int bound = runtime.bound_port(kKlopfdogPort); bound >= 0) {
     std::printf("klopfdog ers7-emulator: listening on 127.0.0.1:%d\n", bound);

@@ -37,9 +37,6 @@ const char* kUsage =
     "  Marks go on STUDY_TRIAL; --log records every channel of the dog as an LCM log, which\n"
     "  klopfdog study-report turns into the study's CSV, plots and report.\n";
 
-volatile std::sig_atomic_t stop_requested = 0;
-void request_stop(int) { stop_requested = 1; }
-
 struct Options {
   int subject = -1;
   std::string log_path, dog, lcm_url;
@@ -159,7 +156,7 @@ int run(const Options& o) {
   output.say("klopfdog study-console: subject " + std::to_string(o.subject) + " on " + transport.url() +
              (recorder ? ", recording " + o.log_path : std::string()));
   experimenter.begin(Clock::now());
-  for (bool quit = false; !quit && !stop_requested;) {
+  for (bool quit = false; !quit && !cli::stop_requested;) {
     if (transport.handle(50) < 0) throw std::runtime_error("LCM failed on " + transport.url());
     for (int key = cli::read_key(); key >= 0 || key == cli::kEndOfInput; key = cli::read_key()) {
       if (key == 'q' || key == cli::kEndOfInput) {
@@ -193,8 +190,7 @@ int main(int argc, char** argv) {
   return cli::run_command("klopfdog study-console", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto options = parse(args);
     return [options] {
-      std::signal(SIGINT, request_stop);
-      std::signal(SIGTERM, request_stop);
+      cli::stop_on_signals();
       return run(options);
     };
   });

@@ -47,6 +47,9 @@ class BrainService {
   const Transport& transport() const noexcept { return transport_; }
 
  private:
+  // Both public constructors: `brain` is a BrainConfig or StudySets.
+  template <class Brain>
+  BrainService(Transport& transport, const Channels& channels, Hooks hooks, const Brain& brain);
   void subscribe();
   void on_update(const lcmt_sensor_frame& update) noexcept;
   void on_select(const lcmt_brain_select& request) noexcept;

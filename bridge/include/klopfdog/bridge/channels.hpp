@@ -36,18 +36,18 @@ bool valid_dog_name(std::string_view dog);
 struct Channels {
   explicit Channels(std::string_view dog = {});  // throws std::invalid_argument on a bad name
 
-  std::string sensor_frame;
-  std::string action_command;
-  std::string action_event;
-  std::string stimulus_event;
-  std::string brain_state;
-  std::string trainer_command;
-  std::string brain_heartbeat;
-  std::string body_heartbeat;
-  std::string link_health;
-  std::string brain_select;
-  std::string brain_installed;
-  std::string study_trial;
+  std::string sensor_frame{kSensorFrameChannel};
+  std::string action_command{kActionCommandChannel};
+  std::string action_event{kActionEventChannel};
+  std::string stimulus_event{kStimulusEventChannel};
+  std::string brain_state{kBrainStateChannel};
+  std::string trainer_command{kTrainerCommandChannel};
+  std::string brain_heartbeat{kBrainHeartbeatChannel};
+  std::string body_heartbeat{kBodyHeartbeatChannel};
+  std::string link_health{kLinkHealthChannel};
+  std::string brain_select{kBrainSelectChannel};
+  std::string brain_installed{kBrainInstalledChannel};
+  std::string study_trial{kStudyTrialChannel};
 };
 
 }  // namespace klopfdog::bridge

@@ -52,15 +52,25 @@ class ChannelRecorder : public bridge::BrainSink {
   virtual void sensor_update(const lcmt_sensor_frame& update) noexcept = 0;
 };
 
+// One act of the trainer's hands, as a value: arenas carry it out, a session log
+// records it (as the lcmt_trainer_command of the same kind).
+struct TrainerAct {
+  enum class Kind { kPress, kRelease, kHandAtChest, kHandAway, kShowBall, kHideBall };
+  Kind kind = Kind::kHandAway;
+  hal::TouchSensor touch = hal::TouchSensor::kHead;  // what is pressed or released
+  BallPlacement ball;                                // where the ball is shown
+};
+
 class Arena {
  public:
   virtual ~Arena() = default;
-  virtual void press(hal::TouchSensor touch) = 0;
-  virtual void release(hal::TouchSensor touch) = 0;
-  virtual void hold_hand_at_chest() = 0;
-  virtual void remove_hand() = 0;
-  virtual void show_ball(const BallPlacement& placement) = 0;
-  virtual void hide_ball() = 0;
+  virtual void act(const TrainerAct& act) = 0;
+  void press(hal::TouchSensor touch) { act({TrainerAct::Kind::kPress, touch, {}}); }
+  void release(hal::TouchSensor touch) { act({TrainerAct::Kind::kRelease, touch, {}}); }
+  void hold_hand_at_chest() { act({TrainerAct::Kind::kHandAtChest, {}, {}}); }
+  void remove_hand() { act({TrainerAct::Kind::kHandAway, {}, {}}); }
+  void show_ball(const BallPlacement& placement) { act({TrainerAct::Kind::kShowBall, {}, placement}); }
+  void hide_ball() { act({TrainerAct::Kind::kHideBall, {}, {}}); }
   // Lets one sensor update (32 ms) pass and returns what it showed.
   virtual const Observation& advance() = 0;
   virtual const Observation& observation() const = 0;
@@ -79,6 +89,26 @@ class Arena {
   void release_hands();  // every touch released, hand and ball away
   // Advances until `seconds` more have passed.
   void wait(double seconds);
+};
+
+// An arena around another that passes everything on to it: a wrapper (a trace, a
+// session log) overrides only what it adds.
+class ArenaWrapper : public Arena {
+ public:
+  explicit ArenaWrapper(Arena& inner) : inner_(inner) {}
+  void act(const TrainerAct& act) override { inner_.act(act); }
+  const Observation& advance() override { return inner_.advance(); }
+  const Observation& observation() const override { return inner_.observation(); }
+  const std::vector<std::string>& brain_inputs() const override { return inner_.brain_inputs(); }
+  const std::vector<std::string>& brain_actions() const override { return inner_.brain_actions(); }
+  double activity(int neuron) const override { return inner_.activity(neuron); }
+  double net_weight(int neuron, int input) const override { return inner_.net_weight(neuron, input); }
+  double brain_input(int input) const override { return inner_.brain_input(input); }
+  void install_brain(const core::BrainConfig& brain) override { inner_.install_brain(brain); }
+  bool record(ChannelRecorder* recorder) override { return inner_.record(recorder); }
+
+ protected:
+  Arena& inner_;
 };
 
 // The dog a trial runs on, made for it: the trial's brain configuration, its

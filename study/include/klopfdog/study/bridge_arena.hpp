@@ -33,12 +33,7 @@ class BridgeArena final : public Arena {
   explicit BridgeArena(const BridgeArenaConfig& config);  // starts the brain; throws std::runtime_error
   ~BridgeArena() override;                                // stops it
 
-  void press(hal::TouchSensor touch) override;
-  void release(hal::TouchSensor touch) override;
-  void hold_hand_at_chest() override;
-  void remove_hand() override;
-  void show_ball(const BallPlacement& placement) override;
-  void hide_ball() override;
+  void act(const TrainerAct& act) override;
   const Observation& advance() override;  // throws std::runtime_error when the brain does not ack
   const Observation& observation() const override;
   const std::vector<std::string>& brain_inputs() const override;

@@ -17,7 +17,7 @@
 
 namespace klopfdog::study {
 
-class SessionLog final : public Arena {
+class SessionLog final : public ArenaWrapper {
  public:
   // Opens the log (throws std::runtime_error) and records everything `arena` does
   // (throws std::invalid_argument when the arena cannot be recorded). A non-empty
@@ -27,26 +27,13 @@ class SessionLog final : public Arena {
   SessionLog(const std::string& path, Arena& arena, const std::string& dog, const std::string& about = "");
   ~SessionLog() override;
 
-  void press(hal::TouchSensor touch) override;
-  void release(hal::TouchSensor touch) override;
-  void hold_hand_at_chest() override;
-  void remove_hand() override;
-  void show_ball(const BallPlacement& placement) override;
-  void hide_ball() override;
-  const Observation& advance() override { return arena_.advance(); }
-  const Observation& observation() const override { return arena_.observation(); }
-  const std::vector<std::string>& brain_inputs() const override { return arena_.brain_inputs(); }
-  const std::vector<std::string>& brain_actions() const override { return arena_.brain_actions(); }
-  double activity(int n) const override { return arena_.activity(n); }
-  double net_weight(int n, int i) const override { return arena_.net_weight(n, i); }
-  double brain_input(int i) const override { return arena_.brain_input(i); }
-  void install_brain(const core::BrainConfig& brain) override { arena_.install_brain(brain); }
+  void act(const TrainerAct& act) override;
   bool record(ChannelRecorder*) override { return false; }  // it is the recorder
 
   // A study mark (key=value;...) on STUDY_TRIAL, e.g. a trial's start or end (docs/study.md).
   void mark(const std::string& note);
   // The body's clock: utime of the last sensor update, the time marks carry.
-  std::int64_t last_update_utime() const { return arena_.observation().utime; }
+  std::int64_t last_update_utime() const { return inner_.observation().utime; }
   // Closes the log and puts it at its path. Throws std::runtime_error, naming the log,
   // when any message could not be written.
   void finish();
@@ -55,7 +42,6 @@ class SessionLog final : public Arena {
  private:
   struct Parts;
   void trainer(int kind, const std::string& sensor);
-  Arena& arena_;
   std::unique_ptr<Parts> parts_;
 };
 

@@ -13,6 +13,7 @@
 #include "klopfdog/core/brain_config.hpp"
 #include "klopfdog/sim/sim_body.hpp"
 #include "klopfdog/study/arena.hpp"
+#include "klopfdog/study/simulated_hands.hpp"
 
 namespace klopfdog::study {
 
@@ -30,12 +31,7 @@ class SimArena final : public Arena {
   explicit SimArena(const SimArenaConfig& config);  // throws on a config the body cannot run
   ~SimArena() override;
 
-  void press(hal::TouchSensor touch) override;
-  void release(hal::TouchSensor touch) override;
-  void hold_hand_at_chest() override;
-  void remove_hand() override;
-  void show_ball(const BallPlacement& placement) override;
-  void hide_ball() override;
+  void act(const TrainerAct& act) override;
   const Observation& advance() override;
   const Observation& observation() const override { return observation_; }
   const std::vector<std::string>& brain_inputs() const override { return brain_.active().config().inputs; }
@@ -63,9 +59,7 @@ class SimArena final : public Arena {
   };
 
   void observe(const hal::SensorUpdate& update);
-  void observe_truth();
   void name_actions();
-  void see_the_ball();
 
   std::unique_ptr<sim::SimBody> body_;
   hal::StimulusDeriver deriver_;
@@ -77,8 +71,7 @@ class SimArena final : public Arena {
   lcmt_sensor_frame update_;   // the same update as the body publishes it
   Observation observation_;
   double start_time_s_ = 0.0;
-  BallPlacement ball_;
-  bool ball_follows_ = false;
+  SimulatedHands hands_;
 };
 
 }  // namespace klopfdog::study
