@@ -1,0 +1,5 @@
+# A study on a real single-node Slurm started by the test (as root, as CI runs it):
+# the shipped sbatch scripts, sharded by the array, merged by a dependent job.
+add_test(NAME slurm.study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_study.sh $<TARGET_FILE:klopfdog>
+                                  ${CMAKE_SOURCE_DIR}/tools/slurm)
+set_tests_properties(slurm.study PROPERTIES LABELS "slurm;study" TIMEOUT 900)
