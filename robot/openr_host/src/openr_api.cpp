@@ -179,13 +179,9 @@ OPowerStatus::OPowerStatus(longword rs, word bs, word rc, word tmpr, word fc, wo
 OPowerStatus::OPowerStatus(const OPowerStatus& ps) = default;
 OPowerStatus& OPowerStatus::operator=(const OPowerStatus& ps) = default;
 
+// Set leaves the capacity, voltage and current as they are.
 void OPowerStatus::Set(longword rs, word bs, word rc, word tp, sbyte td, byte v) {
-  robotStatus = rs;
-  batteryStatus = bs;
-  remainingCapacity = rc;
-  temperature = tp;
-  timeDif = td;
-  volume = v;
+  *this = OPowerStatus(rs, bs, rc, tp, fullyChargedCapacity, voltage, static_cast<word>(current), td, v);
 }
 
 void OPowerStatus::Print() const {

@@ -20,8 +20,7 @@ struct OMemoryLocator {
   OMemoryLocator(const OMemoryLocator& e) : mid(e.mid), offset(e.offset) {}
   /* The implicit copy assignment, written out (see OServiceEntry in OPENR.h). */
   OMemoryLocator& operator=(const OMemoryLocator& e) {
-    mid = e.mid;
-    offset = e.offset;
+    Set(e.mid, e.offset);
     return *this;
   }
 

@@ -72,8 +72,7 @@ struct OServiceEntry {
   /* The copy assignment the compiler declares anyway, written out so that C++11 and
    * later do not warn of an implicit one beside a user-declared copy constructor. */
   OServiceEntry& operator=(const OServiceEntry& e) {
-    oid = e.oid;
-    selector = e.selector;
+    Set(e.oid, e.selector);
     return *this;
   }
 
