@@ -52,7 +52,8 @@ def draw(points, name, values, out_dir):
         ax.set_xlabel(name)
         if labels:
             ax.set_xticks(xs, labels)
-        ax.legend(fontsize=8)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
     n = points[0]["subjects"] if points else 0
     fig.suptitle(f"Sensitivity to {name} ({n} subjects per value; Fig. 8's effects, Table 2's means)", fontsize=10)
     fig.subplots_adjust(left=0.1, right=0.98, top=0.9, bottom=0.13, wspace=0.3)

@@ -91,8 +91,10 @@ Summary summarise(const std::vector<TrialRow>& rows) {
       first_trials[s] += trained_first ? 1 : 0;
       if (trained_first && row.success) first[s].push_back(row.time_s);
       if (!row.success) {
-        summary.failures.push_back("subject " + std::to_string(row.subject) + ", " + row.set + ": " +
-                                   row.judge);
+        // No verdict means the task was never tried: a button still failed after max_pairings.
+        const auto why =
+            row.judge.empty() ? "gave up training a button (pairings " + row.pairings + ")" : row.judge;
+        summary.failures.push_back("subject " + std::to_string(row.subject) + ", " + row.set + ": " + why);
       }
     }
   }
