@@ -59,13 +59,8 @@ enum TCPEndpointOperation {
 OPENR_HOST_ENDPOINT_BASE_MSG(TCP);
 
 /* How many connections a backlog listen may queue. */
-struct TCPEndpointBacklogQueueMsg : public TCPEndpointBaseMsg {
-  int16 backlog;
-
-  TCPEndpointBacklogQueueMsg() {}
-  TCPEndpointBacklogQueueMsg(antModuleRef& _module, int16 _backlog)
-      : TCPEndpointBaseMsg(_module, TCPEndpoint_Operation_BacklogQueues), backlog(_backlog) {}
-};
+OPENR_HOST_ENDPOINT_FIELD_MSG(TCPEndpointBaseMsg, TCPEndpointBacklogQueueMsg,
+                              TCPEndpoint_Operation_BacklogQueues, int16, backlog);
 
 struct TCPEndpointBindMsg : public TCPEndpointBaseMsg {
   IPAddress lAddress;

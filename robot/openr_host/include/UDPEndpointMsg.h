@@ -55,6 +55,35 @@ enum UDPEndpointOperation {
   UDPEndpoint_Operation_ResetConnect = 13
 };
 
+#ifdef DEBUG
+/* Prints a UDP error's name. */
+#define PERRORCASE(a) \
+  case a: _os << #a; break
+
+inline OSTREAM& operator<<(OSTREAM& _os, UDPEndpointError _error) {
+  switch (_error) {
+    PERRORCASE(UDP_SUCCESS);
+    PERRORCASE(UDP_FAIL);
+    PERRORCASE(UDP_CONNECTION_CLOSED);
+    PERRORCASE(UDP_CONNECTION_BUSY);
+    PERRORCASE(UDP_ADDRESSINUSE);
+    PERRORCASE(UDP_ADDRESSERROR);
+    PERRORCASE(UDP_PORT_UNREACHABLE);
+    PERRORCASE(UDP_PROTOCOL_UNREACHABLE);
+    PERRORCASE(UDP_HOST_UNREACHABLE);
+    PERRORCASE(UDP_NETWORK_UNREACHABLE);
+    PERRORCASE(UDP_MESSAGE_TOO_LONG);
+    PERRORCASE(UDP_TTL_EXCEEDED);
+    PERRORCASE(UDP_TIME_EXCEEDED);
+    PERRORCASE(UDP_BUFFER_INVALID);
+    PERRORCASE(UDP_OPERATION_INVALID);
+    PERRORCASE(UDP_OPERATION_UNKNOWN);
+    default: _os << "Unknow(" << (int)_error << ")";
+  }
+  return _os;
+}
+#endif
+
 /* As in TCPEndpointMsg.h, fields are initialised, not assigned. */
 
 OPENR_HOST_ENDPOINT_BASE_MSG(UDP);
@@ -134,13 +163,8 @@ struct UDPEndpointReadyForReadMsg
   UDPEndpointReadyForReadMsg(antModuleRef& _module) : UDPEndpointReadyMsg(_module) {}
 };
 
-struct UDPEndpointSetBlockingModeMsg : public UDPEndpointBaseMsg {
-  bool blocking;
-
-  UDPEndpointSetBlockingModeMsg() {}
-  UDPEndpointSetBlockingModeMsg(antModuleRef& _module, bool _blocking)
-      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetBlockingMode), blocking(_blocking) {}
-};
+OPENR_HOST_ENDPOINT_FIELD_MSG(UDPEndpointBaseMsg, UDPEndpointSetBlockingModeMsg,
+                              UDPEndpoint_Operation_SetBlockingMode, bool, blocking);
 
 struct UDPEndpointReadyForWriteMsg
     : public openr_host::UDPEndpointReadyMsg<UDPEndpoint_Operation_ReadyForWrite> {
@@ -162,21 +186,11 @@ struct UDPEndpointResetConnectMsg : public UDPEndpointBaseMsg {
 
 #ifdef USE_MULTICAST
 
-struct UDPEndpointSetMulticastLoopMsg : public UDPEndpointBaseMsg {
-  Boolean enable;
+OPENR_HOST_ENDPOINT_FIELD_MSG(UDPEndpointBaseMsg, UDPEndpointSetMulticastLoopMsg,
+                              UDPEndpoint_Operation_SetMulticastLoop, Boolean, enable);
 
-  UDPEndpointSetMulticastLoopMsg() {}
-  UDPEndpointSetMulticastLoopMsg(antModuleRef& _module, Boolean _enable)
-      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetMulticastLoop), enable(_enable) {}
-};
-
-struct UDPEndpointSetMulticastTTLMsg : public UDPEndpointBaseMsg {
-  byte ttl;
-
-  UDPEndpointSetMulticastTTLMsg() {}
-  UDPEndpointSetMulticastTTLMsg(antModuleRef& _module, byte _ttl)
-      : UDPEndpointBaseMsg(_module, UDPEndpoint_Operation_SetMulticastTTL), ttl(_ttl) {}
-};
+OPENR_HOST_ENDPOINT_FIELD_MSG(UDPEndpointBaseMsg, UDPEndpointSetMulticastTTLMsg,
+                              UDPEndpoint_Operation_SetMulticastTTL, byte, ttl);
 
 namespace openr_host {
 /* AddMembership and DropMembership: a group and the interface that joins or leaves it. */
@@ -205,35 +219,6 @@ struct UDPEndpointDropMembershipMsg
       : UDPEndpointMembershipMsg(_module, multiaddr, interface) {}
 };
 
-#endif
-
-#ifdef DEBUG
-/* Prints a UDP error's name. */
-#define PERRORCASE(a) \
-  case a: _os << #a; break
-
-inline OSTREAM& operator<<(OSTREAM& _os, UDPEndpointError _error) {
-  switch (_error) {
-    PERRORCASE(UDP_SUCCESS);
-    PERRORCASE(UDP_FAIL);
-    PERRORCASE(UDP_CONNECTION_CLOSED);
-    PERRORCASE(UDP_CONNECTION_BUSY);
-    PERRORCASE(UDP_ADDRESSINUSE);
-    PERRORCASE(UDP_ADDRESSERROR);
-    PERRORCASE(UDP_PORT_UNREACHABLE);
-    PERRORCASE(UDP_PROTOCOL_UNREACHABLE);
-    PERRORCASE(UDP_HOST_UNREACHABLE);
-    PERRORCASE(UDP_NETWORK_UNREACHABLE);
-    PERRORCASE(UDP_MESSAGE_TOO_LONG);
-    PERRORCASE(UDP_TTL_EXCEEDED);
-    PERRORCASE(UDP_TIME_EXCEEDED);
-    PERRORCASE(UDP_BUFFER_INVALID);
-    PERRORCASE(UDP_OPERATION_INVALID);
-    PERRORCASE(UDP_OPERATION_UNKNOWN);
-    default: _os << "Unknow(" << (int)_error << ")";
-  }
-  return _os;
-}
 #endif
 
 #endif

@@ -60,4 +60,14 @@ struct EndpointEnd {
         : openr_host::ReplyMsg<P##EndpointError, P##_FAIL>(_module, _operation) {}      \
   }
 
+/* Defines an operation's message of one field, Name(module, field), over Base (a
+ * protocol's PEndpointBaseMsg). */
+#define OPENR_HOST_ENDPOINT_FIELD_MSG(Base, Name, kOperation, Type, field)                     \
+  struct Name : public Base {                                                                  \
+    Type field;                                                                                \
+                                                                                               \
+    Name() {}                                                                                  \
+    Name(antModuleRef& _module, Type _##field) : Base(_module, kOperation), field(_##field) {} \
+  }
+
 #endif
