@@ -516,7 +516,7 @@ Ers7Body::Ers7Body(Ers7BodyConfig config) : config_(std::move(config)) {}
 
 // Shutting down from any state but shut down succeeds, so there is nothing to report.
 Ers7Body::~Ers7Body() {
-  if (health_ != hal::Health::kShutDown) static_cast<void>(shutdown());
+  if (health() != hal::Health::kShutDown) static_cast<void>(shutdown());
 }
 
 namespace {
@@ -533,9 +533,7 @@ std::string config_problem(const Ers7BodyConfig& config) {
 
 }  // namespace
 
-hal::Result Ers7Body::configure() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kConfigure, health_); !refused.ok())
-    return refused;
+hal::Result Ers7Body::on_configure() {
   if (const std::string problem = config_problem(config_); !problem.empty())
     return hal::Result::failure(problem);
   try {
@@ -543,13 +541,10 @@ hal::Result Ers7Body::configure() {
   } catch (const std::exception& e) {
     return hal::Result::error(std::string("cannot set up the link: ") + e.what());
   }
-  health_ = hal::Health::kConfigured;
   return hal::Result::success();
 }
 
-hal::Result Ers7Body::start() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kStart, health_); !refused.ok())
-    return refused;
+hal::Result Ers7Body::on_start() {
   link_->running = true;
   try {
     thread_ = std::thread([this] { link_->run(); });
@@ -557,24 +552,17 @@ hal::Result Ers7Body::start() {
     link_->running = false;
     return hal::Result::error(std::string("cannot start the link's thread: ") + e.what());
   }
-  health_ = hal::Health::kRunning;
   return hal::Result::success();
 }
 
-hal::Result Ers7Body::stop() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kStop, health_); !refused.ok())
-    return refused;
+hal::Result Ers7Body::on_stop() {
   halt_link();
-  health_ = hal::Health::kStopped;
   return hal::Result::success();
 }
 
-hal::Result Ers7Body::shutdown() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kShutdown, health_); !refused.ok())
-    return refused;
+hal::Result Ers7Body::on_shutdown() {
   halt_link();
   link_.reset();
-  health_ = hal::Health::kShutDown;
   return hal::Result::success();
 }
 
@@ -587,7 +575,7 @@ void Ers7Body::halt_link() {
 }
 
 bool Ers7Body::read_update(hal::SensorUpdate& frame) noexcept {
-  if (!link_ || health_ != hal::Health::kRunning) return false;
+  if (!link_ || health() != hal::Health::kRunning) return false;
   std::lock_guard lock(link_->mutex);
   if (!link_->frames.pop(frame)) return false;
   if (link_->frames.empty()) link_->clear_frame_signal();

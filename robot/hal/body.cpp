@@ -68,4 +68,27 @@ Result check_transition(Transition transition, Health now) {
                          health_name(now));
 }
 
+Result Body::carry_out(Transition transition, Health after, Result (Body::*how)()) {
+  if (Result refused = check_transition(transition, health_); !refused.ok()) return refused;
+  Result result = (this->*how)();
+  if (result.ok()) health_ = after;
+  return result;
+}
+
+Result Body::configure() {
+  return carry_out(Transition::kConfigure, Health::kConfigured, &Body::on_configure);
+}
+Result Body::start() {
+  Result result = carry_out(Transition::kStart, Health::kRunning, &Body::on_start);
+  if (result.ok()) fault_.clear();
+  return result;
+}
+Result Body::stop() { return carry_out(Transition::kStop, Health::kStopped, &Body::on_stop); }
+Result Body::shutdown() { return carry_out(Transition::kShutdown, Health::kShutDown, &Body::on_shutdown); }
+
+void Body::set_fault(const char* why) {
+  health_ = Health::kFault;
+  fault_ = why;
+}
+
 }  // namespace klopfdog::hal

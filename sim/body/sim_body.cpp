@@ -45,9 +45,7 @@ JointAngles first_pose(motion::Motion initial) {
 SimBody::SimBody(const SimBodyConfig& config) : config_(config) {}
 SimBody::~SimBody() = default;
 
-hal::Result SimBody::configure() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kConfigure, health_); !refused.ok())
-    return refused;
+hal::Result SimBody::on_configure() {
   if (config_.camera_fps < 1 || config_.camera_fps > 240)
     return hal::Result::failure("camera_fps must be 1..240, not " + std::to_string(config_.camera_fps));
   DogWorldConfig world_config = config_.world;
@@ -62,31 +60,21 @@ hal::Result SimBody::configure() {
   }
   parts_->executor.set_block(actions::kNotRunning);
   next_camera_time_s_ = parts_->world.time_s();
-  health_ = hal::Health::kConfigured;
   return hal::Result::success();
 }
 
-hal::Result SimBody::start() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kStart, health_); !refused.ok())
-    return refused;
+hal::Result SimBody::on_start() {
   parts_->executor.set_block(actions::kNotBlocked);
-  health_ = hal::Health::kRunning;
   return hal::Result::success();
 }
 
-hal::Result SimBody::stop() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kStop, health_); !refused.ok())
-    return refused;
+hal::Result SimBody::on_stop() {
   parts_->executor.set_block(actions::kNotRunning);
-  health_ = hal::Health::kStopped;
   return hal::Result::success();
 }
 
-hal::Result SimBody::shutdown() {
-  if (hal::Result refused = hal::check_transition(hal::Transition::kShutdown, health_); !refused.ok())
-    return refused;
+hal::Result SimBody::on_shutdown() {
   parts_.reset();
-  health_ = hal::Health::kShutDown;
   return hal::Result::success();
 }
 
@@ -199,13 +187,12 @@ void SimBody::check_fall() noexcept {
   const bool fallen = up_z < config_.fall_tilt_cos;
   if (fallen && parts_->executor.block() == actions::kNotBlocked) {
     parts_->executor.set_block(actions::kFallen);
-    health_ = hal::Health::kFault;
-    fault_ = "the dog has fallen over";
+    set_fault("the dog has fallen over");
   }
 }
 
 bool SimBody::read_update(hal::SensorUpdate& frame) noexcept {
-  if (health_ != hal::Health::kRunning && health_ != hal::Health::kFault) return false;
+  if (health() != hal::Health::kRunning && health() != hal::Health::kFault) return false;
   for (int k = 0; k < hal::kSamplesPerUpdate; ++k) step_frame(frame.samples[static_cast<std::size_t>(k)]);
   frame.sample_count = hal::kSamplesPerUpdate;
   const WorldSample& s = parts_->world.sensors();

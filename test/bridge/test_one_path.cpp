@@ -18,12 +18,10 @@ namespace {
 // commands forward at every step.
 class BallInView final : public hal::Body {
  public:
-  hal::Result configure() override { return hal::Result::success(); }
-  hal::Result start() override { return hal::Result::success(); }
-  hal::Result stop() override { return hal::Result::success(); }
-  hal::Result shutdown() override { return hal::Result::success(); }
-  hal::Health health() const override { return hal::Health::kRunning; }
-  std::string fault() const override { return ""; }
+  BallInView() {
+    EXPECT_TRUE(configure().ok());
+    EXPECT_TRUE(start().ok());
+  }
   bool read_update(hal::SensorUpdate& update) noexcept override {
     update.utime = ++updates * 32'000;
     update.frame_number = updates * 4;
@@ -36,6 +34,12 @@ class BallInView final : public hal::Body {
 
   long long updates = 0;
   std::vector<actions::Action> commands;
+
+ protected:
+  hal::Result on_configure() override { return hal::Result::success(); }
+  hal::Result on_start() override { return hal::Result::success(); }
+  hal::Result on_stop() override { return hal::Result::success(); }
+  hal::Result on_shutdown() override { return hal::Result::success(); }
 };
 
 core::BrainConfig natural() { return core::load_brain_config(test::config_path("natural.yaml")); }

@@ -135,17 +135,20 @@ Result check_transition(Transition transition, Health now);
 
 // The controller's view of a dog. The lifecycle follows OPEN-R's objects:
 // configure (DoInit) -> start (DoStart) -> updates -> stop (DoStop) -> shutdown (DoDestroy).
-// start() may follow stop() again. Each transition reports its Result and throws nothing.
+// start() may follow stop() again. The lifecycle is the same for every body, so it is
+// here: each transition is checked against check_transition's table, then carried out
+// by the backend (on_configure() ...); on success the body is in the new state. Each
+// reports its Result and throws nothing.
 class Body {
  public:
   virtual ~Body() = default;
 
-  virtual Result configure() = 0;  // reserves everything the body runs with
-  virtual Result start() = 0;
-  virtual Result stop() = 0;
-  virtual Result shutdown() = 0;  // stops first when running
-  virtual Health health() const = 0;
-  virtual std::string fault() const = 0;  // why health() is kFault; empty otherwise
+  Result configure();  // reserves everything the body runs with
+  Result start();
+  Result stop();
+  Result shutdown();  // stops first when running
+  Health health() const noexcept { return health_; }
+  const std::string& fault() const noexcept { return fault_; }  // why health() is kFault; empty otherwise
 
   // The next sensor update (for the simulator: after simulating 32 ms). Returns
   // false, leaving `update` alone, when the body is not running.
@@ -154,6 +157,22 @@ class Body {
   virtual void command(actions::Action action) noexcept = 0;
   // Action progress (started, finished, preempted, refused), oldest first.
   virtual bool poll_event(actions::ActionEvent& event) noexcept = 0;
+
+ protected:
+  // What each transition does for this body, once the table allows it; the state
+  // changes only when it succeeds.
+  virtual Result on_configure() = 0;
+  virtual Result on_start() = 0;
+  virtual Result on_stop() = 0;
+  virtual Result on_shutdown() = 0;
+  // A fault found while running (the dog fell): health() is kFault until stop().
+  void set_fault(const char* why);
+
+ private:
+  Result carry_out(Transition transition, Health after, Result (Body::*how)());
+
+  Health health_ = Health::kUnconfigured;
+  std::string fault_;
 };
 
 }  // namespace klopfdog::hal

@@ -43,13 +43,6 @@ class SimBody final : public hal::Body {
   explicit SimBody(const SimBodyConfig& config);
   ~SimBody() override;
 
-  hal::Result configure() override;
-  hal::Result start() override;
-  hal::Result stop() override;
-  hal::Result shutdown() override;
-  hal::Health health() const override { return health_; }
-  std::string fault() const override { return fault_; }
-
   bool read_update(hal::SensorUpdate& frame) noexcept override;
   void command(actions::Action action) noexcept override;
   bool poll_event(actions::ActionEvent& event) noexcept override;
@@ -62,6 +55,12 @@ class SimBody final : public hal::Body {
   // to look at; empty when the camera is off.
   const cv::Mat& camera_image();
 
+ protected:
+  hal::Result on_configure() override;
+  hal::Result on_start() override;
+  hal::Result on_stop() override;
+  hal::Result on_shutdown() override;
+
  private:
   struct Parts;
   void step_frame(hal::SensorSample& sample) noexcept;
@@ -72,8 +71,6 @@ class SimBody final : public hal::Body {
 
   SimBodyConfig config_;
   std::unique_ptr<Parts> parts_;
-  hal::Health health_ = hal::Health::kUnconfigured;
-  std::string fault_;
   double next_camera_time_s_ = 0.0;
   hal::BallSighting last_ball_;
 };

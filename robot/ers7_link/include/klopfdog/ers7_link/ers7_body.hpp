@@ -75,13 +75,6 @@ class Ers7Body final : public hal::Body {
   explicit Ers7Body(Ers7BodyConfig config);
   ~Ers7Body() override;
 
-  hal::Result configure() override;
-  hal::Result start() override;
-  hal::Result stop() override;
-  hal::Result shutdown() override;
-  hal::Health health() const override { return health_; }
-  std::string fault() const override { return fault_; }
-
   // The next sensor frame the dog sent, oldest first; false when none is waiting
   // (the link is down or the next 32 ms have not passed).
   bool read_update(hal::SensorUpdate& frame) noexcept override;
@@ -96,6 +89,12 @@ class Ers7Body final : public hal::Body {
   int frame_fd() const noexcept;
   LinkHealth link_health() const;
 
+ protected:
+  hal::Result on_configure() override;
+  hal::Result on_start() override;
+  hal::Result on_stop() override;
+  hal::Result on_shutdown() override;
+
  private:
   struct Link;
   void halt_link();  // joins the network thread and closes the socket, if it runs
@@ -103,8 +102,6 @@ class Ers7Body final : public hal::Body {
   Ers7BodyConfig config_;
   std::unique_ptr<Link> link_;
   std::thread thread_;
-  hal::Health health_ = hal::Health::kUnconfigured;
-  std::string fault_;
 };
 
 }  // namespace klopfdog::ers7_link
