@@ -47,4 +47,4 @@ set_tests_properties(study.stats PROPERTIES LABELS "study" TIMEOUT 120)
 # klopfdog experiment --sweep on two values, two fast subjects (training only); shards
 # merged point by point equal the single run.
 add_test(NAME study.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:klopfdog>)
-set_tests_properties(study.sweep PROPERTIES LABELS "study;cli;long" TIMEOUT 300)
+set_tests_properties(study.sweep PROPERTIES LABELS "study;cli;long;sweep" TIMEOUT 300)
