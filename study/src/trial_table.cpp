@@ -10,7 +10,7 @@ namespace klopfdog::study {
 
 namespace {
 
-constexpr int kColumns = 24;
+constexpr int kColumns = 25;
 
 std::string fixed(double value, int decimals) {
   char text[48];
@@ -33,7 +33,7 @@ const std::string& trial_header() {
   static const std::string header =
       "version,study_seed,subject,subject_seed,set_order,phase,trial,set,action,us,config,sim_seed,success,"
       "time_s,"
-      "attempts,pairings,slips,task_attempts,forward_m,sit_s,return_m,judge,tried,parameters";
+      "attempts,pairings,slips,task_attempts,forward_m,sit_s,return_m,judge,tried,parameters,shard";
   return header;
 }
 
@@ -44,7 +44,7 @@ std::string format_row(const TrialRow& r) {
       << r.us << ',' << clean(r.config) << ',' << r.sim_seed << ',' << r.success << ',' << fixed(r.time_s, 3)
       << ',' << r.attempts << ',' << r.pairings << ',' << r.slips << ',' << r.task_attempts << ','
       << fixed(r.forward_m, 3) << ',' << fixed(r.sit_s, 3) << ',' << fixed(r.return_m, 3) << ','
-      << clean(r.judge) << ',' << clean(r.tried) << ',' << clean(r.parameters);
+      << clean(r.judge) << ',' << clean(r.tried) << ',' << clean(r.parameters) << ',' << clean(r.shard);
   return out.str();
 }
 
@@ -80,6 +80,7 @@ TrialRow parse_row(const std::string& line, const std::string& where) {
     r.judge = f[21];
     r.tried = f[22];
     r.parameters = f[23];
+    r.shard = f[24];
   } catch (const std::exception&) {
     throw TableError(where + ": a number was expected");
   }

@@ -98,10 +98,12 @@ int run_experiment(const study::StudyConfig& config, const std::vector<int>& sub
                    const std::string& out, const std::string& shard_text,
                    const study::OutputOptions& options) {
   study::ProgressBar bar("klopfdog experiment: subjects");
-  const auto rows =
+  auto rows =
       study::run_subjects(config, subjects, jobs, [&](int done, int total) { bar.update(done, total); });
   bar.finish();
   if (!shard_text.empty()) {
+    // Each row says which shard of how many it is, so a merge can tell one missing.
+    for (auto& row : rows) row.shard = shard_text;
     std::filesystem::create_directories(out);
     study::write_csv(rows, out + "/trials.csv");
     std::printf("klopfdog experiment: shard %s: %zu subjects, %zu trials in %s/trials.csv\n",
@@ -154,8 +156,11 @@ int main(int argc, char** argv) {
   return cli::run_command("klopfdog experiment", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto config = read_config(args);
     int shard = 1, shards = 1;
-    const auto shard_text = args.option("shard", "");
-    if (!shard_text.empty()) parse_shard(shard_text, shard, shards);
+    auto shard_text = args.option("shard", "");
+    if (!shard_text.empty()) {
+      parse_shard(shard_text, shard, shards);
+      shard_text = std::to_string(shard) + "/" + std::to_string(shards);
+    }
     const int jobs = parse_int(args.option("jobs", "2"), "--jobs");
     const auto out = args.option("out", "study");
     const study::OutputOptions options{.power = args.flag("power")};

@@ -34,9 +34,10 @@ struct TrialRow {
   double forward_m = 0.0;  // training: the judge's figures for the last task attempt
   double sit_s = 0.0;
   double return_m = 0.0;
-  std::string judge;       // training: the judge's reason ("ok" on success)
-  std::string tried;       // finding_us: the gestures tried, '+'-separated
-  std::string parameters;  // the subject model's parameters, key=value;...
+  std::string judge;          // training: the judge's reason ("ok" on success)
+  std::string tried;          // finding_us: the gestures tried, '+'-separated
+  std::string parameters;     // the subject model's parameters, key=value;...
+  std::string shard = "1/1";  // which shard of how many ran it (K/N); a whole study is 1/1
 };
 
 class TableError : public std::runtime_error {
