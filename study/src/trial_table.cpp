@@ -49,11 +49,17 @@ std::string format_row(const TrialRow& r) {
 }
 
 TrialRow parse_row(const std::string& line, const std::string& where) {
-  const auto f = core::split_csv_line(line);
-  if (static_cast<int>(f.size()) != kColumns) {
-    throw TableError(where + ": expected " + std::to_string(kColumns) + " columns, found " +
+  return parse_row(line, where, kColumns);
+}
+
+// `columns`: kColumns, or one less for a table written before rows carried their shard.
+TrialRow parse_row(const std::string& line, const std::string& where, int columns) {
+  auto f = core::split_csv_line(line);
+  if (static_cast<int>(f.size()) != columns) {
+    throw TableError(where + ": expected " + std::to_string(columns) + " columns, found " +
                      std::to_string(f.size()));
   }
+  if (columns < kColumns) f.push_back("1/1");  // a whole study, as every such table was read
   TrialRow r;
   try {
     r.version = f[0];
@@ -96,11 +102,14 @@ void write_table(std::ostream& out, const std::vector<TrialRow>& rows) {
 
 std::vector<TrialRow> read_table(std::istream& in, const std::string& name) {
   std::string line;
-  if (!std::getline(in, line) || line != trial_header())
+  // A table from before the shard column (klopfdog 0.1.0 until 2026-12-16) still reads.
+  static const std::string before_shards = trial_header().substr(0, trial_header().rfind(','));
+  if (!std::getline(in, line) || (line != trial_header() && line != before_shards))
     throw TableError(name + ":1: not a klopfdog trial table");
+  const int columns = line == trial_header() ? kColumns : kColumns - 1;
   std::vector<TrialRow> rows;
   for (int number = 2; std::getline(in, line); ++number) {
-    if (!line.empty()) rows.push_back(parse_row(line, name + ":" + std::to_string(number)));
+    if (!line.empty()) rows.push_back(parse_row(line, name + ":" + std::to_string(number), columns));
   }
   return rows;
 }

@@ -13,7 +13,7 @@ klopfdog_gtest(test_study_long
 
 # The experimenter's logic (study-console, teach --study) with a recording stand-in.
 klopfdog_gtest(test_experimenter
-  SOURCES test_experimenter.cpp
+  SOURCES test_experimenter.cpp test_trial_table.cpp
   LIBS klopfdog_study
   LABELS study)
 

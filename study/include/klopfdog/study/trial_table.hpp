@@ -48,6 +48,9 @@ class TableError : public std::runtime_error {
 const std::string& trial_header();
 std::string format_row(const TrialRow& row);
 TrialRow parse_row(const std::string& line, const std::string& where);  // throws TableError
+// The same for a row of a table of `columns` columns: the present count, or one less
+// for a table written before rows carried their shard (read as shard 1/1).
+TrialRow parse_row(const std::string& line, const std::string& where, int columns);
 void write_table(std::ostream& out, const std::vector<TrialRow>& rows);
 std::vector<TrialRow> read_table(std::istream& in, const std::string& name);  // throws TableError
 void sort_rows(std::vector<TrialRow>& rows);  // by subject, then phase order, then trial
