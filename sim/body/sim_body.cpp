@@ -1,4 +1,5 @@
 #include "klopfdog/sim/sim_body.hpp"
+#include "klopfdog/sim/nose_camera_scene.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -28,8 +29,6 @@ struct SimBody::Parts {
 };
 
 namespace {
-
-SceneVector scene_vector(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 // The pose the dog is placed in: the motion module's own first frame, so that the
 // physics starts where the motion does.
@@ -90,7 +89,7 @@ const cv::Mat& SimBody::camera_image() {
     static const cv::Mat empty;
     return empty;
   }
-  fill_scene();
+  fill_nose_camera_scene(parts_->world, parts_->scene);
   return parts_->camera->render(parts_->scene);
 }
 
@@ -146,7 +145,7 @@ void SimBody::update_camera(hal::SensorUpdate& frame) noexcept {
     return;
   }
   while (next_camera_time_s_ <= now + 1e-9) next_camera_time_s_ += 1.0 / config_.camera_fps;
-  fill_scene();
+  fill_nose_camera_scene(parts_->world, parts_->scene);
   hal::BallSighting sighting;
   // Only the pixels the ball can cover are rendered and searched: the answer is the
   // full frame's (test/vision: BallRegion), at a fraction of the cost.
@@ -158,27 +157,6 @@ void SimBody::update_camera(hal::SensorUpdate& frame) noexcept {
   }
   last_ball_ = sighting;
   frame.ball = sighting;
-}
-
-void SimBody::fill_scene() noexcept {
-  const WorldSample& s = parts_->world.sensors();
-  CameraScene& scene = parts_->scene;
-  scene.camera.position = scene_vector(s.camera.position);
-  scene.camera.forward = scene_vector(s.camera.forward);
-  scene.camera.up = scene_vector(s.camera.up);
-  scene.ball.centre = scene_vector(s.ball_position);
-  scene.ball.radius = kBallRadius;
-  scene.ball.visible = s.ball_visible;
-  scene.boxes.clear();
-  for (std::size_t i = 0; i < parts_->world.wall_count() && scene.boxes.size() < scene.boxes.capacity();
-       ++i) {
-    const ShapeBox wall = parts_->world.wall(i);
-    SceneBox box;
-    box.centre = scene_vector(wall.centre);
-    box.half_extents = scene_vector(wall.half_extents);
-    box.rotation = wall.rotation;
-    scene.boxes.push_back(box);
-  }
 }
 
 void SimBody::check_fall() noexcept {

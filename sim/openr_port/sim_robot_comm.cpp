@@ -1,4 +1,5 @@
 #include "klopfdog/sim/sim_robot_comm.hpp"
+#include "klopfdog/sim/nose_camera_scene.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -13,8 +14,6 @@ using openr_host::PrimitiveKind;
 using openr_host::SensorChannel;
 
 std::int32_t micro(double x) { return static_cast<std::int32_t>(std::lround(x * 1e6)); }
-
-SceneVector scene_vector(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 // A sensor channel's value in OPEN-R's units.
 std::int32_t channel_value(const WorldSample& s, SensorChannel channel) {
@@ -109,25 +108,6 @@ void SimRobotComm::write_sample(OSensorFrameVectorData& sensors, int sample) con
   }
 }
 
-void SimRobotComm::fill_scene() {
-  const WorldSample& s = world_->sensors();
-  scene_.camera.position = scene_vector(s.camera.position);
-  scene_.camera.forward = scene_vector(s.camera.forward);
-  scene_.camera.up = scene_vector(s.camera.up);
-  scene_.ball.centre = scene_vector(s.ball_position);
-  scene_.ball.radius = kBallRadius;
-  scene_.ball.visible = s.ball_visible;
-  scene_.boxes.clear();
-  for (std::size_t i = 0; i < world_->wall_count() && scene_.boxes.size() < scene_.boxes.capacity(); ++i) {
-    const ShapeBox wall = world_->wall(i);
-    SceneBox box;
-    box.centre = scene_vector(wall.centre);
-    box.half_extents = scene_vector(wall.half_extents);
-    box.rotation = wall.rotation;
-    scene_.boxes.push_back(box);
-  }
-}
-
 // One layer: each pixel row holds the layer's bands side by side (Y, Cr, Cb; layer H
 // then its three high-pass Y bands, flat at 128, offset binary); the last row is the tag,
 // which the runtime writes.
@@ -152,7 +132,7 @@ bool SimRobotComm::capture(OFbkImageVectorData& image, std::uint16_t) {
   const double now = world_->time_s();
   if (!camera_ || now + 1e-9 < next_camera_time_s_) return false;
   while (next_camera_time_s_ <= now + 1e-9) next_camera_time_s_ += 1.0 / config_.camera_fps;
-  fill_scene();
+  fill_nose_camera_scene(*world_, scene_);
   cv::cvtColor(camera_->render(scene_), ycrcb_, cv::COLOR_BGR2YCrCb);
   ++renders_;
   cv::resize(ycrcb_, ycrcb_m_, ycrcb_m_.size(), 0, 0, cv::INTER_AREA);

@@ -19,66 +19,72 @@ class Reader : public core::YamlReader {
   }
 };
 
+// Calls visit(name, value) for each entry of the map `node` (at `where`), each key a
+// word given once, or throws a ConfigError at the first that is not.
+template <class Visit>
+void for_each_entry(const Reader& reader, const YAML::Node& node, const std::string& where, Visit visit) {
+  reader.require_map(node, where);
+  std::set<std::string> seen;
+  for (const auto& entry : node) visit(reader.key(entry.first, where, seen), entry.first, entry.second);
+}
+
 void read_touch(const Reader& reader, const YAML::Node& node, const std::string& key, TouchThreshold& out) {
-  reader.require_map(node, key);
-  std::set<std::string> field_keys;
-  for (const auto& field : node) {
-    const auto name = reader.key(field.first, key, field_keys);
-    if (name == "on")
-      out.on = reader.number<int>(field.second, key + ".on");
-    else if (name == "off")
-      out.off = reader.number<int>(field.second, key + ".off");
-    else
-      reader.fail(field.first, key + "." + name, "unknown key (known: on, off)");
-  }
+  for_each_entry(reader, node, key,
+                 [&](const std::string& name, const YAML::Node& at, const YAML::Node& value) {
+                   if (name == "on")
+                     out.on = reader.number<int>(value, key + ".on");
+                   else if (name == "off")
+                     out.off = reader.number<int>(value, key + ".off");
+                   else
+                     reader.fail(at, key + "." + name, "unknown key (known: on, off)");
+                 });
   if (out.on < 1 || out.on > 255) reader.fail(node, key + ".on", "must be from 1 to 255");
   if (out.off < 0 || out.off > out.on) reader.fail(node, key + ".off", "must be from 0 to on");
 }
 
 void read_touch_section(const Reader& reader, const YAML::Node& node, Calibration& c) {
-  reader.require_map(node, "touch");
-  std::set<std::string> entry_keys;
-  for (const auto& entry : node) {
-    const auto name = reader.key(entry.first, "touch", entry_keys);
-    const auto key = "touch." + name;
-    if (name == "head")
-      read_touch(reader, entry.second, key, c.head);
-    else if (name == "back_front")
-      read_touch(reader, entry.second, key, c.back_front);
-    else if (name == "back_middle")
-      read_touch(reader, entry.second, key, c.back_middle);
-    else if (name == "back_rear")
-      read_touch(reader, entry.second, key, c.back_rear);
-    else
-      reader.fail(entry.first, key, "unknown sensor (known: head, back_front, back_middle, back_rear)");
-  }
+  for_each_entry(reader, node, "touch",
+                 [&](const std::string& name, const YAML::Node& at, const YAML::Node& value) {
+                   const auto key = "touch." + name;
+                   if (name == "head")
+                     read_touch(reader, value, key, c.head);
+                   else if (name == "back_front")
+                     read_touch(reader, value, key, c.back_front);
+                   else if (name == "back_middle")
+                     read_touch(reader, value, key, c.back_middle);
+                   else if (name == "back_rear")
+                     read_touch(reader, value, key, c.back_rear);
+                   else
+                     reader.fail(at, key, "unknown sensor (known: head, back_front, back_middle, back_rear)");
+                 });
+}
+
+void read_hand_below(const Reader& reader, const YAML::Node& node, Calibration& c) {
+  static const char* const postures[kPostureCount] = {"standing", "walking", "sitting", "lying", "moving"};
+  const std::string where = "chest.hand_below_m";
+  for_each_entry(
+      reader, node, where, [&](const std::string& which, const YAML::Node& at, const YAML::Node& value) {
+        const auto key = where + "." + which;
+        int index = -1;
+        for (int p = 0; p < kPostureCount; ++p) {
+          if (which == postures[p]) index = p;
+        }
+        if (index < 0)
+          reader.fail(at, key, "unknown posture (known: standing, walking, sitting, lying, moving)");
+        const double metres = reader.number<double>(value, key);
+        if (!(metres >= 0.0 && metres <= 1.0))
+          reader.fail(value, key, "must be from 0 to 1 m (0 turns it off)");
+        c.chest_hand_below_m[static_cast<std::size_t>(index)] = metres;
+      });
 }
 
 void read_chest_section(const Reader& reader, const YAML::Node& node, Calibration& c) {
-  reader.require_map(node, "chest");
-  static const char* const postures[kPostureCount] = {"standing", "walking", "sitting", "lying", "moving"};
-  std::set<std::string> entry_keys;
-  for (const auto& entry : node) {
-    const auto name = reader.key(entry.first, "chest", entry_keys);
-    if (name != "hand_below_m")
-      reader.fail(entry.first, "chest." + name, "unknown key (known: hand_below_m)");
-    reader.require_map(entry.second, "chest.hand_below_m");
-    std::set<std::string> posture_keys;
-    for (const auto& posture : entry.second) {
-      const auto which = reader.key(posture.first, "chest.hand_below_m", posture_keys);
-      const auto key = "chest.hand_below_m." + which;
-      int index = -1;
-      for (int p = 0; p < kPostureCount; ++p) {
-        if (which == postures[p]) index = p;
-      }
-      if (index < 0)
-        reader.fail(posture.first, key, "unknown posture (known: standing, walking, sitting, lying, moving)");
-      const double metres = reader.number<double>(posture.second, key);
-      if (!(metres >= 0.0 && metres <= 1.0))
-        reader.fail(posture.second, key, "must be from 0 to 1 m (0 turns it off)");
-      c.chest_hand_below_m[static_cast<std::size_t>(index)] = metres;
-    }
-  }
+  for_each_entry(reader, node, "chest",
+                 [&](const std::string& name, const YAML::Node& at, const YAML::Node& value) {
+                   if (name != "hand_below_m")
+                     reader.fail(at, "chest." + name, "unknown key (known: hand_below_m)");
+                   read_hand_below(reader, value, c);
+                 });
 }
 
 void read_range(const Reader& reader, const YAML::Node& node, const std::string& key, int& low, int& high) {
@@ -89,26 +95,24 @@ void read_range(const Reader& reader, const YAML::Node& node, const std::string&
 }
 
 void read_ball_section(const Reader& reader, const YAML::Node& node, Calibration& c) {
-  reader.require_map(node, "ball");
-  std::set<std::string> entry_keys;
-  for (const auto& entry : node) {
-    const auto name = reader.key(entry.first, "ball", entry_keys);
-    const auto key = "ball." + name;
-    if (name == "cr")
-      read_range(reader, entry.second, key, c.ball.cr_min, c.ball.cr_max);
-    else if (name == "cb")
-      read_range(reader, entry.second, key, c.ball.cb_min, c.ball.cb_max);
-    else if (name == "min_pixels") {
-      c.ball.min_pixels = reader.number<int>(entry.second, key);
-      if (c.ball.min_pixels < 1) reader.fail(entry.second, key, "must be at least 1");
-    } else if (name == "min_area") {
-      c.ball.min_area = reader.number<double>(entry.second, key);
-      if (!(c.ball.min_area >= 0.0 && c.ball.min_area < 1.0))
-        reader.fail(entry.second, key, "must be in [0, 1)");
-    } else {
-      reader.fail(entry.first, key, "unknown key (known: cr, cb, min_pixels, min_area)");
-    }
-  }
+  for_each_entry(reader, node, "ball",
+                 [&](const std::string& name, const YAML::Node& at, const YAML::Node& value) {
+                   const auto key = "ball." + name;
+                   if (name == "cr") {
+                     read_range(reader, value, key, c.ball.cr_min, c.ball.cr_max);
+                   } else if (name == "cb") {
+                     read_range(reader, value, key, c.ball.cb_min, c.ball.cb_max);
+                   } else if (name == "min_pixels") {
+                     c.ball.min_pixels = reader.number<int>(value, key);
+                     if (c.ball.min_pixels < 1) reader.fail(value, key, "must be at least 1");
+                   } else if (name == "min_area") {
+                     c.ball.min_area = reader.number<double>(value, key);
+                     if (!(c.ball.min_area >= 0.0 && c.ball.min_area < 1.0))
+                       reader.fail(value, key, "must be in [0, 1)");
+                   } else {
+                     reader.fail(at, key, "unknown key (known: cr, cb, min_pixels, min_area)");
+                   }
+                 });
 }
 
 }  // namespace
@@ -119,20 +123,19 @@ Calibration parse_calibration(const std::string& yaml_text, const std::string& f
   Calibration calibration;
   if (root.IsNull()) return calibration;
   if (!root.IsMap()) throw ConfigError(file, 1, "", "a calibration file is a YAML map");
-  std::set<std::string> entry_keys;
-  for (const auto& entry : root) {
-    const auto name = reader.key(entry.first, "", entry_keys);
-    if (name == "robot")
-      calibration.robot = reader.scalar<std::string>(entry.second, "robot", "a name");
-    else if (name == "touch")
-      read_touch_section(reader, entry.second, calibration);
-    else if (name == "chest")
-      read_chest_section(reader, entry.second, calibration);
-    else if (name == "ball")
-      read_ball_section(reader, entry.second, calibration);
-    else
-      reader.fail(entry.first, name, "unknown section (known: robot, touch, chest, ball)");
-  }
+  for_each_entry(reader, root, "",
+                 [&](const std::string& name, const YAML::Node& at, const YAML::Node& value) {
+                   if (name == "robot")
+                     calibration.robot = reader.scalar<std::string>(value, "robot", "a name");
+                   else if (name == "touch")
+                     read_touch_section(reader, value, calibration);
+                   else if (name == "chest")
+                     read_chest_section(reader, value, calibration);
+                   else if (name == "ball")
+                     read_ball_section(reader, value, calibration);
+                   else
+                     reader.fail(at, name, "unknown section (known: robot, touch, chest, ball)");
+                 });
   return calibration;
 }
 

@@ -65,7 +65,6 @@ class SimBody final : public hal::Body {
   struct Parts;
   void step_frame(hal::SensorSample& sample) noexcept;
   void update_camera(hal::SensorUpdate& frame) noexcept;
-  void fill_scene() noexcept;
   hal::Posture posture() const noexcept;
   void check_fall() noexcept;
 

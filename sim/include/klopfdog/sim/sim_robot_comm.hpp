@@ -43,7 +43,6 @@ class SimRobotComm final : public openr_host::OVirtualRobotComm {
   int renders() const { return renders_; }
 
  private:
-  void fill_scene();
   void fill_layer(OFbkImageVectorData& image, int layer, const cv::Mat& ycrcb);
 
   DogWorld* world_;
