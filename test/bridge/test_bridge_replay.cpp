@@ -196,13 +196,15 @@ TEST_F(Replay, TheOldSessionsHeartbeatsAreRefusedAsAnotherType) {
 // What reads a session's log (frames, brain states, marks) reads the old one as before.
 TEST_F(Replay, TheOldSessionStillMakesTheStudyReportAndThePlot) {
   const std::string bin = KLOPFDOG_BIN_DIR;
-  ASSERT_EQ(
-      test::run_command(
-          bin + "/klopfdog-study-report --out " + (dir_ / "report").string() + " " + kOldStudyLog, &output),
-      0)
+  ASSERT_EQ(test::run_command(bin + "/klopfdog-study-report --power --out " + (dir_ / "report").string() +
+                                  " " + kOldStudyLog,
+                              &output),
+            0)
       << output;
   EXPECT_NE(output.find("2 trials from 1 logs"), std::string::npos) << output;
+  EXPECT_EQ(output.find("refused"), std::string::npos) << output;  // its marks are all good ones
   EXPECT_TRUE(std::filesystem::file_size(dir_ / "report" / "trials.csv") > 0);
+  EXPECT_TRUE(std::filesystem::file_size(dir_ / "report" / "power.png") > 0);  // --power, as merge's
   const auto plot = (dir_ / "brain.png").string();
   ASSERT_EQ(test::run_command(bin + "/klopfdog-plot-brain --log " + kOldStudyLog + " --out " + plot, &output),
             0)

@@ -4,12 +4,12 @@ klopfdog_gtest(test_study
   LIBS klopfdog_study_sim klopfdog_brain_config
   LABELS study)
 
-# Tens of seconds of simulated subjects (about 45 s). The simulator's time goes to ODE
-# and Mesa, which are optimised even in the asan build, so it runs there too.
+# Minutes of simulated subjects (about 80 s): a statistical claim, on the code paths
+# Training.* and study.over_lcm run under the sanitizers, so the asan preset leaves it out (label long).
 klopfdog_gtest(test_study_long
   SOURCES test_finding_us.cpp
   LIBS klopfdog_study_sim klopfdog_brain_config
-  LABELS study)
+  LABELS study long)
 
 # The experimenter's logic (study-console, teach --study) with a recording stand-in.
 klopfdog_gtest(test_experimenter

@@ -20,9 +20,10 @@ namespace {
 using namespace klopfdog;
 
 const char* kUsage =
-    "usage: klopfdog study-report [--out DIR] [--dog NAME] SESSION.lcmlog...\n"
+    "usage: klopfdog study-report [--out DIR] [--dog NAME] [--power] SESSION.lcmlog...\n"
     "  Reads the trial marks of klopfdog teach --study or study-console from each log and writes\n"
-    "  DIR/trials.csv, the plots and DIR/report.md (default DIR: study).\n";
+    "  DIR/trials.csv, the plots, DIR/report.md and DIR/report.html (default DIR: study).\n"
+    "  --power   also the power of studies of 2 to 40 people, resampled from these (power.png)\n";
 
 // A log's trial marks, each decoded as a live message is; a mark that is not one is
 // counted and named on standard error, and the rest of the log still counts.
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   return cli::run_command("klopfdog study-report", kUsage, argc, argv, [](cli::Arguments& args) -> cli::Job {
     const auto out = args.option("out", "study");
     const auto dog = args.option("dog", "");
+    const study::OutputOptions options{.power = args.flag("power")};
     const auto logs = args.positional();
     if (logs.empty()) throw cli::UsageError("name at least one session log");
     const bridge::Channels channels(dog);
@@ -75,8 +77,8 @@ int main(int argc, char** argv) {
       throw cli::UsageError(
           "the logs hold no complete trial (klopfdog teach --study or study-console marks them)");
     study::sort_rows(rows);
-    return [rows, out, count = logs.size()] {
-      const auto paths = study::write_outputs(rows, out);
+    return [rows, out, options, count = logs.size()] {
+      const auto paths = study::write_outputs(rows, out, options);
       std::printf("klopfdog study-report: %zu trials from %zu logs; report %s\n", rows.size(), count,
                   paths.report.c_str());
       return paths.plotted ? cli::kExitOk : cli::kExitFailure;
