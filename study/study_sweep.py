@@ -26,27 +26,40 @@ def positions(values):
 def with_bars(ax, xs, centres, intervals, colour, label, shift):
     points = [(x + shift, c, i) for x, c, i in zip(xs, centres, intervals) if c is not None]
     if not points:
-        return
+        return False
     x, c, i = zip(*points)
     low = [ci - (b[0] if b else ci) for ci, b in zip(c, i)]
     high = [(b[1] if b else ci) - ci for ci, b in zip(c, i)]
     ax.errorbar(x, c, yerr=[low, high], marker="o", capsize=3, color=colour, label=label)
+    return True
+
+
+def say_empty(ax, what):
+    """A panel with nothing to draw says so, rather than showing empty axes."""
+    ax.text(0.5, 0.5, f"no {what} in this sweep", ha="center", va="center", transform=ax.transAxes, color="0.4")
+    ax.set_yticks([])
 
 
 def draw(points, name, values, out_dir):
     xs, labels = positions(values)
     step = (max(xs) - min(xs)) / 80 if len(xs) > 1 else 0.02
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
+    drawn = False
     for k, a in enumerate(ACTIONS):
         paired = [p["paired"][a] for p in points]
-        with_bars(left, xs, [c["median_difference"] for c in paired], [c["ci"] for c in paired], COLOURS[a], a,
-                  (k - 1) * step)
+        drawn |= with_bars(left, xs, [c["median_difference"] for c in paired], [c["ci"] for c in paired],
+                           COLOURS[a], a, (k - 1) * step)
+    if not drawn:
+        say_empty(left, "searches for the US (--phases training)")
     left.axhline(0, color="0.5", lw=0.8)
     left.set_ylabel("finding the US: median natural − unnatural (s)\n< 0: natural faster; bars: bootstrap 95 %")
+    drawn = False
     for k, s in enumerate(SETS):
         cells = [p["table2"][s] for p in points]
-        with_bars(right, xs, [c["mean"] for c in cells], [c["mean_ci"] for c in cells], COLOURS[s], s,
-                  (k - 0.5) * step)
+        drawn |= with_bars(right, xs, [c["mean"] for c in cells], [c["mean_ci"] for c in cells], COLOURS[s], s,
+                           (k - 0.5) * step)
+    if not drawn:
+        say_empty(right, "training runs (--phases finding)")
     right.set_ylabel("time to finish training (s)\nmean, bootstrap 95 %")
     for ax in (left, right):
         ax.set_xlabel(name)
