@@ -79,10 +79,15 @@ bool write_html(const std::string& report, const std::string& html) {
 
 }  // namespace
 
+// Written beside and renamed over: a kill leaves the old file or the new one, never half of one.
 void write_csv(const std::vector<study::TrialRow>& rows, const std::string& path) {
-  std::ofstream out(path);
-  study::write_table(out, rows);
-  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+  const auto temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary);
+    study::write_table(out, rows);
+    if (!out.flush()) throw std::runtime_error("cannot write " + temporary);
+  }
+  std::filesystem::rename(temporary, path);
 }
 
 std::vector<study::TrialRow> read_csv(const std::string& path) {

@@ -1,11 +1,15 @@
 #include "klopfdog/study/study.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -178,87 +182,180 @@ void run_training(const StudyConfig& config, int index, Subject& subject, std::v
   }
 }
 
-void write_all(int fd, const std::string& text) {
+// Writes all of `text`; false when the other end is gone.
+bool write_all(int fd, const std::string& text) {
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) ::_exit(3);
+    if (n <= 0) return false;
     done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// The next subject index the parent sent, or -1 once it closed the pipe (no more).
+int next_subject(int fd) {
+  std::string text;
+  char c = 0;
+  for (;;) {
+    const ssize_t n = ::read(fd, &c, 1);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return -1;
+    if (c == '\n') return std::stoi(text);
+    text += c;
   }
 }
 
-// A worker: runs its subjects and sends each one's rows as CSV lines, then "end".
-[[noreturn]] void worker(const StudyConfig& config, const std::vector<int>& subjects, int fd) {
+// A worker: asks for nothing, is sent one subject index at a time and answers each
+// with the subject's rows as CSV lines, then "done INDEX"; ends when the parent
+// closes its request pipe.
+[[noreturn]] void worker(const StudyConfig& config, int in, int out) {
   try {
-    for (int index : subjects) {
+    for (int index = next_subject(in); index >= 0; index = next_subject(in)) {
       std::string text;
       for (const auto& row : run_subject(config, index)) text += format_row(row) + "\n";
-      write_all(fd, text + "done " + std::to_string(index) + "\n");
+      if (!write_all(out, text + "done " + std::to_string(index) + "\n")) ::_exit(3);
     }
   } catch (const std::exception& error) {
-    write_all(fd, std::string("error ") + error.what() + "\n");
+    write_all(out, std::string("error ") + error.what() + "\n");
     ::_exit(1);
   }
-  ::close(fd);
   ::_exit(0);
 }
 
 struct Worker {
   pid_t pid = -1;
-  int fd = -1;          // the read end of its pipe; -1 once it has closed
-  std::string pending;  // a line not yet complete
+  int from = -1;               // the read end of its results; -1 once it has closed
+  int to = -1;                 // the write end of its requests; -1 once told there is no more
+  std::string pending;         // a line not yet complete
+  std::vector<TrialRow> rows;  // of the subject it is running
 };
 
-// Forks a worker for `share`; the child closes the pipes of the workers before it.
-Worker spawn_worker(const StudyConfig& config, const std::vector<int>& share,
-                    const std::vector<Worker>& before) {
-  int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+// Forks a worker; the child closes the pipes of the workers before it, so that each
+// worker sees the end of its own requests when the parent closes them. A worker dies
+// with the parent (a kill, an scancel): a resumed study must not race orphans.
+Worker spawn_worker(const StudyConfig& config, const std::vector<Worker>& before) {
+  int results[2], requests[2];
+  if (::pipe2(results, O_CLOEXEC) != 0 || ::pipe2(requests, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
-    ::close(fds[0]);
-    for (const auto& w : before) ::close(w.fd);
-    worker(config, share, fds[1]);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(4);
+    ::signal(SIGPIPE, SIG_DFL);  // as klopfdog brain processes it starts expect
+    ::close(results[0]);
+    ::close(requests[1]);
+    for (const auto& w : before) {
+      if (w.from >= 0) ::close(w.from);
+      if (w.to >= 0) ::close(w.to);
+    }
+    worker(config, requests[0], results[1]);
   }
-  ::close(fds[1]);
-  return {pid, fds[0], {}};
+  ::close(results[1]);
+  ::close(requests[0]);
+  return {pid, results[0], requests[1], {}, {}};
 }
 
-// What the workers have sent: their rows, how many subjects are done, a failure.
-struct Collector {
-  std::function<void(int, int)> progress;
-  int total = 0;
-  int done = 0;
-  std::vector<TrialRow> rows;
+// Hands the subjects out one at a time, to whichever worker asks next, and passes
+// each finished subject's rows on.
+struct Dispatcher {
+  const std::vector<int>& subjects;
+  const SubjectDone& on_subject;
+  std::size_t next = 0;
   std::string failure;
 
-  void line(const std::string& text) {
+  // Sends the worker its next subject, or closes its requests when none is left.
+  void give(Worker& w) {
+    if (w.to < 0) return;
+    if (failure.empty() && next < subjects.size() && write_all(w.to, std::to_string(subjects[next]) + "\n")) {
+      ++next;
+      return;
+    }
+    ::close(w.to);
+    w.to = -1;
+  }
+
+  void line(Worker& w, const std::string& text) {
     if (text.rfind("done ", 0) == 0) {
-      if (progress) progress(++done, total);
+      on_subject(std::stoi(text.substr(5)), w.rows);
+      w.rows.clear();
+      give(w);
     } else if (text.rfind("error ", 0) == 0) {
       failure = text.substr(6);
     } else {
-      rows.push_back(parse_row(text, "worker"));
+      w.rows.push_back(parse_row(text, "worker"));
+    }
+  }
+
+  // Reads what one worker has written; closes it at the end of its output.
+  void drain(Worker& w) {
+    char buffer[65536];
+    const ssize_t n = ::read(w.from, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) return;
+    if (n <= 0) {
+      ::close(w.from);
+      w.from = -1;
+      if (w.to >= 0) ::close(w.to);
+      w.to = -1;
+      return;
+    }
+    w.pending.append(buffer, static_cast<std::size_t>(n));
+    for (auto end = w.pending.find('\n'); end != std::string::npos; end = w.pending.find('\n')) {
+      line(w, w.pending.substr(0, end));
+      w.pending.erase(0, end + 1);
     }
   }
 };
 
-// Reads what one worker has written; closes it at the end of its output.
-void drain(Worker& w, Collector& collector) {
-  char buffer[65536];
-  const ssize_t n = ::read(w.fd, buffer, sizeof buffer);
-  if (n <= 0) {
-    ::close(w.fd);
-    w.fd = -1;
-    return;
+// Writing to a worker that died must fail with EPIPE, not end this process.
+class IgnoreSigpipe {
+ public:
+  IgnoreSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    ::sigaction(SIGPIPE, &ignore, &saved_);
   }
-  w.pending.append(buffer, static_cast<std::size_t>(n));
-  for (auto end = w.pending.find('\n'); end != std::string::npos; end = w.pending.find('\n')) {
-    collector.line(w.pending.substr(0, end));
-    w.pending.erase(0, end + 1);
+  ~IgnoreSigpipe() { ::sigaction(SIGPIPE, &saved_, nullptr); }
+  IgnoreSigpipe(const IgnoreSigpipe&) = delete;
+  IgnoreSigpipe& operator=(const IgnoreSigpipe&) = delete;
+
+ private:
+  struct sigaction saved_ {};
+};
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (auto end = text.find(separator); end != std::string::npos; end = text.find(separator, start)) {
+    parts.push_back(text.substr(start, end - start));
+    start = end + 1;
   }
+  parts.push_back(text.substr(start));
+  return parts;
+}
+
+// The parameters' key=value items, one a field, so each one differing is named.
+std::string split_parameters(const std::string& field) {
+  std::string items = field.substr(std::string("parameters=").size());
+  std::replace(items.begin(), items.end(), ';', '\t');
+  return items;
+}
+
+// "seed=11 there, seed=12 now" for each option (each subject parameter) that differs.
+std::string differences(const std::string& there, const std::string& now) {
+  const auto a = split(there, '\t'), b = split(now, '\t');
+  std::string text;
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const auto x = i < a.size() ? a[i] : "", y = i < b.size() ? b[i] : "";
+    if (x == y) continue;
+    if (x.rfind("parameters=", 0) == 0 && y.rfind("parameters=", 0) == 0 && x.find(';') != std::string::npos)
+      return text + differences(split_parameters(x), split_parameters(y));
+    text += (text.empty() ? "" : "; ") + x + " there, " + y + " now";
+  }
+  return text;
 }
 
 }  // namespace
@@ -309,39 +406,121 @@ std::vector<int> shard_subjects(int subjects, int shard, int shards) {
   return mine;
 }
 
-std::vector<TrialRow> run_subjects(const StudyConfig& config, const std::vector<int>& subjects, int workers,
-                                   const std::function<void(int, int)>& progress) {
+void run_each_subject(const StudyConfig& config, const std::vector<int>& subjects, int workers,
+                      const SubjectDone& on_subject) {
+  if (subjects.empty()) return;
+  const IgnoreSigpipe ignore_sigpipe;
   workers = std::max(1, std::min<int>(workers, static_cast<int>(subjects.size())));
   std::vector<Worker> pool;
-  for (int w = 0; w < workers; ++w) {
-    std::vector<int> share;
-    for (std::size_t i = static_cast<std::size_t>(w); i < subjects.size();
-         i += static_cast<std::size_t>(workers)) {
-      share.push_back(subjects[i]);
-    }
-    pool.push_back(spawn_worker(config, share, pool));
-  }
-  Collector collector;
-  collector.progress = progress;
-  collector.total = static_cast<int>(subjects.size());
-  if (progress) progress(0, collector.total);
-  while (std::any_of(pool.begin(), pool.end(), [](const Worker& w) { return w.fd >= 0; })) {
+  for (int w = 0; w < workers; ++w) pool.push_back(spawn_worker(config, pool));
+  Dispatcher dispatcher{subjects, on_subject, 0, {}};
+  for (auto& w : pool) dispatcher.give(w);
+  while (std::any_of(pool.begin(), pool.end(), [](const Worker& w) { return w.from >= 0; })) {
     std::vector<pollfd> polls;
-    for (const auto& w : pool) polls.push_back({w.fd, POLLIN, 0});
+    for (const auto& w : pool) polls.push_back({w.from, POLLIN, 0});
     if (::poll(polls.data(), polls.size(), -1) < 0 && errno != EINTR) break;
     for (std::size_t i = 0; i < pool.size(); ++i) {
-      if (pool[i].fd >= 0 && (polls[i].revents & (POLLIN | POLLHUP | POLLERR))) drain(pool[i], collector);
+      if (pool[i].from >= 0 && (polls[i].revents & (POLLIN | POLLHUP | POLLERR))) dispatcher.drain(pool[i]);
+      if (!dispatcher.failure.empty()) dispatcher.give(pool[i]);  // no more work once one failed
     }
   }
   for (const auto& w : pool) {
     int status = 0;
     ::waitpid(w.pid, &status, 0);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (collector.failure.empty() && !ok) collector.failure = "a worker process failed";
+    if (dispatcher.failure.empty() && !ok) dispatcher.failure = "a worker process failed";
   }
-  if (!collector.failure.empty()) throw std::runtime_error(collector.failure);
-  sort_rows(collector.rows);
-  return collector.rows;
+  if (!dispatcher.failure.empty()) throw std::runtime_error(dispatcher.failure);
+}
+
+std::vector<TrialRow> run_subjects(const StudyConfig& config, const std::vector<int>& subjects, int workers,
+                                   const std::function<void(int, int)>& progress) {
+  std::vector<TrialRow> rows;
+  const int total = static_cast<int>(subjects.size());
+  int done = 0;
+  if (progress) progress(0, total);
+  run_each_subject(config, subjects, workers, [&](int, const std::vector<TrialRow>& subject_rows) {
+    rows.insert(rows.end(), subject_rows.begin(), subject_rows.end());
+    if (progress) progress(++done, total);
+  });
+  sort_rows(rows);
+  return rows;
+}
+
+std::string journal_header(const StudyConfig& config, const std::string& shard) {
+  return "klopfdog experiment progress 1\tversion=" + config.version +
+         "\tseed=" + std::to_string(config.seed) + "\tsubjects=" + std::to_string(config.subjects) +
+         "\tset=" + set_choice_name(config.sets) + "\tphases=" +
+         (config.finding && config.training ? "both"
+          : config.finding                  ? "finding"
+                                            : "training") +
+         "\tshard=" + (shard.empty() ? "1/1" : shard) + "\tconfig_dir=" + config.config_dir +
+         "\tparameters=" + config.parameters.describe();
+}
+
+JournalContents read_journal(const std::string& path, const std::string& header) {
+  JournalContents contents;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  // A line without its newline was being written when the run ended: not part of it.
+  if (!std::getline(in, line) || in.eof()) return contents;
+  if (line != header)
+    throw JournalMismatch(path + " was made with other options (" + differences(line, header) +
+                          "); run without --resume to start the study over");
+  contents.found = true;
+  std::size_t offset = line.size() + 1;
+  contents.valid_bytes = offset;
+  std::vector<TrialRow> pending;
+  while (std::getline(in, line) && !in.eof()) {
+    offset += line.size() + 1;
+    if (line.rfind("done ", 0) != 0) {
+      try {
+        pending.push_back(parse_row(line, path));
+      } catch (const TableError&) {
+        break;  // cut short: this subject and any after it are run again
+      }
+      continue;
+    }
+    const auto fields = split(line, ' ');
+    if (fields.size() != 3) break;
+    const int index = std::atoi(fields[1].c_str());
+    const bool whole =
+        std::to_string(pending.size()) == fields[2] &&
+        std::all_of(pending.begin(), pending.end(), [&](const TrialRow& r) { return r.subject == index; });
+    if (!whole || std::find(contents.done.begin(), contents.done.end(), index) != contents.done.end()) break;
+    contents.rows.insert(contents.rows.end(), pending.begin(), pending.end());
+    contents.done.push_back(index);
+    contents.valid_bytes = offset;
+    pending.clear();
+  }
+  return contents;
+}
+
+JournalWriter::JournalWriter(const std::string& path, const std::string& header, const JournalContents& kept)
+    : path_(path) {
+  fd_ = kept.found ? ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC)
+                   : ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  const bool ok = kept.found ? ::ftruncate(fd_, static_cast<off_t>(kept.valid_bytes)) == 0
+                             : write_all(fd_, header + "\n");
+  if (!ok) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+}
+
+JournalWriter::~JournalWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void JournalWriter::append(int index, const std::vector<TrialRow>& rows) {
+  std::string text;
+  for (const auto& row : rows) text += format_row(row) + "\n";
+  text += "done " + std::to_string(index) + " " + std::to_string(rows.size()) + "\n";
+  if (!write_all(fd_, text)) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+}
+
+void JournalWriter::remove() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  std::filesystem::remove(path_);
 }
 
 }  // namespace klopfdog::study
