@@ -94,15 +94,15 @@ def reference_run(work):
     return out
 
 
-def killed_run(work):
-    """One worker, SIGKILL once the progress file holds a finished subject; what it kept."""
-    out = os.path.join(work, "killed")
+def killed_run(out, extra=(), kept_before=0):
+    """One worker, SIGKILL once the progress file holds more finished subjects than
+    `kept_before`; the subjects it holds then."""
     journal = os.path.join(out, "trials.csv.partial")
-    child = subprocess.Popen(command(out, ["--jobs", "1"]), stdout=subprocess.DEVNULL,
+    child = subprocess.Popen(command(out, ["--jobs", "1", *extra]), stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL, start_new_session=True)
-    while not (os.path.exists(journal) and journal_done(journal)):
+    while not (os.path.exists(journal) and len(journal_done(journal)) > kept_before):
         if child.poll() is not None:
-            fail(f"the run ended (exit {child.returncode}) before its progress file held a subject")
+            fail(f"the run ended (exit {child.returncode}) before its progress file held another subject")
         time.sleep(0.01)
     os.kill(child.pid, signal.SIGKILL)
     child.wait()
@@ -110,9 +110,9 @@ def killed_run(work):
         fail("the run finished before it was killed: nothing left to resume")
     wait_for_workers(child.pid)
     kept = journal_done(journal)
-    if not 1 <= len(kept) < 4:
+    if not kept_before < len(kept) < 4:
         fail(f"the killed run kept subjects {kept}")
-    return out, kept
+    return kept
 
 
 def wait_for_workers(group):
@@ -152,13 +152,18 @@ def check_refusals(killed, work):
 
 
 def check_cut_short(killed, kept, work, reference):
-    """A half-written last line is ignored; so is a subject without its done line (run again)."""
+    """A half-written last line is ignored, and cut off before more is appended (a
+    resumed run killed in turn keeps what it added); a subject without its done line
+    is run again."""
     out, journal = copy(killed, work, "truncated")
     lines = read(journal).split(b"\n")
     with open(journal, "ab") as f:
         f.write(lines[1][: len(lines[1]) // 2])  # a row cut short, no newline
+    kept_twice = killed_run(out, ["--resume"], len(kept))
+    if kept_twice[: len(kept)] != kept:
+        fail(f"resumed and killed again, the progress file lost subjects: {kept} then {kept_twice}")
     run(out, "--resume", "--shard", "1/1")
-    check_finished(out, reference, kept, "a half-written last line")
+    check_finished(out, reference, kept_twice, "a half-written last line, resumed, killed and resumed")
 
     out, journal = copy(killed, work, "half")
     text = read(journal)
@@ -173,7 +178,8 @@ def main():
     work = tempfile.mkdtemp()
     try:
         reference = reference_run(work)
-        killed, kept = killed_run(work)
+        killed = os.path.join(work, "killed")
+        kept = killed_run(killed)
         check_refusals(killed, work)
         check_cut_short(killed, kept, work, reference)
 
