@@ -70,7 +70,7 @@ void run_each_subject(const StudyConfig& config, const std::vector<int>& subject
 std::vector<TrialRow> run_subjects(const StudyConfig& config, const std::vector<int>& subjects, int workers,
                                    const std::function<void(int, int)>& progress);
 
-// The progress file of a run, DIR/trials.csv.partial (docs/study.md#resuming-a-study):
+// The progress file of a run, DIR/trials.csv.partial (docs/study.md, "Resuming a study"):
 // a first line naming everything the rows depend on, then each finished subject's
 // rows as trial CSV lines followed by "done INDEX ROWS". Written with write(2) as
 // each subject finishes, so after a kill the file is valid up to its last complete
