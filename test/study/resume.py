@@ -4,10 +4,12 @@ holds a subject and resumed gives the trials.csv of a run without interruption, 
 for byte, without running again the subjects it had finished. Also: --resume with
 other options is refused (exit 2, naming the file), a half-written last line and a
 subject half written are ignored (that subject is run again), the progress log is
-written when stderr is no terminal, and a run without --resume replaces the file.
+written when stderr is no terminal (and not on a terminal, where the bar is drawn),
+and a run without --resume replaces the file.
 
 Usage: resume.py KLOPFDOG"""
 import os
+import pty
 import re
 import shutil
 import signal
@@ -174,10 +176,38 @@ def check_cut_short(killed, kept, work, reference):
     check_finished(out, reference, kept[:-1], "a subject without its done line")
 
 
+def check_terminal(work, reference):
+    """stderr a terminal: the progress bar is drawn there and no progress.log is written."""
+    out = os.path.join(work, "terminal")
+    master, slave = pty.openpty()
+    child = subprocess.Popen(command(out, ["--shard", "1/1"]), stdin=subprocess.DEVNULL,
+                             stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # EIO: the child has closed the terminal
+            break
+        if not chunk:
+            break
+        seen += chunk
+    os.close(master)
+    if child.wait() != 0:
+        fail(f"on a terminal: exit {child.returncode}: {seen.decode(errors='replace')}")
+    if b"klopfdog experiment: subjects [" not in seen or b"4/4" not in seen:
+        fail("on a terminal, no progress bar: " + seen.decode(errors="replace"))
+    if os.path.exists(os.path.join(out, "progress.log")):
+        fail("on a terminal, progress.log was written")
+    if read(os.path.join(out, "trials.csv")) != read(os.path.join(reference, "trials.csv")):
+        fail("on a terminal: trials.csv differs")
+
+
 def main():
     work = tempfile.mkdtemp()
     try:
         reference = reference_run(work)
+        check_terminal(work, reference)
         killed = os.path.join(work, "killed")
         kept = killed_run(killed)
         check_refusals(killed, work)
