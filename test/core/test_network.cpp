@@ -1,9 +1,12 @@
 // The learning rule, step by step, against values worked out by hand.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <vector>
 
 #include "brain_fixtures.hpp"
+#include "floor_network.hpp"
 #include "klopfdog/core/network.hpp"
 
 using klopfdog::core::kNoAction;
@@ -257,4 +260,56 @@ TEST(Network, StateIsSmallForThePapersNetwork) {
   Network net(natural_training_brain(Model::klopf1988));
   EXPECT_LE(net.state_bytes(), 8u * 1024u);
   std::printf("state of the paper's network: %zu bytes\n", net.state_bytes());
+}
+
+namespace {
+// Steps a Network and the benchmark's hand-written floor (floor_network.hpp) side by
+// side over `stream` (7 values a step); counts the steps where they differ at all.
+template <Model kModel>
+int steps_where_floor_differs(const std::vector<double>& stream) {
+  const auto config = natural_training_brain(kModel);
+  Network net(config);
+  klopfdog::test::FloorNetwork<kModel> floor(config);
+  int differing = 0;
+  for (std::size_t t = 0; t + 7 <= stream.size(); t += 7) {
+    bool same = net.step({&stream[t], 7}) == floor.step(&stream[t]);
+    for (int j = 0; j < 3; ++j) {
+      same = same && net.activity(j) == floor.activity(j);
+      for (int i = 0; i < 7; ++i) same = same && net.net_weight(j, i) == floor.net_weight(j, i);
+    }
+    differing += same ? 0 : 1;
+  }
+  return differing;
+}
+
+// Presses toggling with `change_probability` a step, or (graded) values drawn from
+// [-0.5, 1.5] with now and then a NaN or a -0.
+std::vector<double> floor_stream(double change_probability, bool graded, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> stream(7 * 20000);
+  double held[7] = {};
+  for (std::size_t t = 0; t < stream.size(); ++t) {
+    double& value = held[t % 7];
+    if (unit(random) < change_probability) {
+      value = graded ? 2.0 * unit(random) - 0.5 : 1.0 - value;
+      if (graded && unit(random) < 0.02) value = unit(random) < 0.5 ? std::nan("") : -0.0;
+    }
+    stream[t] = value;
+  }
+  return stream;
+}
+}  // namespace
+
+// bench_core measures the core against the floor, so both must compute the same step:
+// every action, activity and weight bit for bit, on a person's pace and on random input.
+TEST(Floor, ComputesTheNetworksStepBitForBit) {
+  for (const bool graded : {false, true}) {
+    for (const double change_probability : {0.05, 0.5}) {
+      const auto stream = floor_stream(change_probability, graded, graded ? 7u : 5u);
+      EXPECT_EQ(steps_where_floor_differs<Model::klopf1988>(stream), 0)
+          << change_probability << " " << graded;
+      EXPECT_EQ(steps_where_floor_differs<Model::paper>(stream), 0) << change_probability << " " << graded;
+    }
+  }
 }
