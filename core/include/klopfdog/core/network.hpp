@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 #include <cstddef>
 #include <span>
 
@@ -51,17 +50,15 @@ class Network {
   std::size_t state_bytes() const noexcept;
 
  private:
-  void sense(std::span<const double> stimuli) noexcept;
-  void compute_activities() noexcept;
-  void weigh(const Eigen::VectorXd& stimuli, Eigen::VectorXd& activities) const noexcept;
-  void select_action() noexcept;
-  void learn() noexcept;
-  double eligibility(const Eigen::MatrixXd& magnitude_history, int neuron, int input) const noexcept;
-  void remember_present() noexcept;
-  void advance_head() noexcept;
+  // The step's kernels (network.cpp), one set per shape the study uses and one for
+  // any other; the constructor picks the set for its shape.
+  struct Step;
+  using StepFunction = void (*)(Network& network, std::span<const double> stimuli) noexcept;
+
   double clamp_synapse(double value, bool excitatory_side) const noexcept;
   bool has_inhibitory() const noexcept { return model_ == Model::klopf1988; }
 
+  StepFunction step_ = nullptr;
   Model model_;
   int inputs_;
   int neurons_;
@@ -83,16 +80,16 @@ class Network {
   Eigen::VectorXd stimulus_change_;    // the change the learning rule sees at t
   Eigen::VectorXd activity_;           // m(t)
   Eigen::VectorXd previous_activity_;  // what the learning rule compares m(t) with
-  // Ring buffers over the last tau steps; slot (head_ - k) mod tau holds step t-k.
-  // A history column holds every neuron's |w| for one (slot, input).
-  Eigen::MatrixXd change_history_;                                // inputs x tau
-  Eigen::Matrix<long long, Eigen::Dynamic, 1> last_change_step_;  // when each input last changed
-  Eigen::MatrixXd excitatory_history_;                            // neurons x (inputs*tau): floored |w|
-  Eigen::MatrixXd inhibitory_history_;                            // neurons x (inputs*tau)
+  // Rings over the last tau steps, one column each: an input's changes, a synapse's
+  // floored |w| (column j * inputs + i). Each step is written twice, at head_ and
+  // head_ + tau, so steps t-1 ... t-tau lie at head_ + tau - 1 ... head_ without
+  // wrapping. The paper model has no inhibitory ring.
+  Eigen::MatrixXd change_history_;      // 2 tau x inputs
+  Eigen::MatrixXd excitatory_history_;  // 2 tau x (neurons * inputs)
+  Eigen::MatrixXd inhibitory_history_;  // 2 tau x (neurons * inputs), klopf1988 only
   int head_ = 0;
   bool any_change_now_ = false;
   long long last_any_change_step_ = 0;
-  std::array<int, kMaxTau> window_{};  // slot of step t-k at k-1, refreshed each step
 };
 
 }  // namespace klopfdog::core
