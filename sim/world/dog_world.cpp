@@ -28,6 +28,16 @@ constexpr int kMaxContactsPerPair = 4;
 constexpr double kPlacementHeight = 1.0;  // the dog is posed in the air, then set down
 constexpr double kPoseInAirS = 0.6;
 constexpr double kSettleOnFloorS = 0.5;
+// A dog whose targets have not changed for a whole window, no joint limp, and whose
+// torso and joints stayed within these bounds of where they were at the window's
+// start, is at rest: it is no longer integrated (docs/simulator.md#rest). The joint
+// bound is above the solver's own chatter of a standing dog's servos (up to 15 mrad in
+// a leg, 85 mrad in the neck from one frame to the next); the torso, which carries
+// the weight, then keeps within about 0.1 mm and 2 mrad.
+constexpr int kRestWindowFrames = 12;             // 0.1 s
+constexpr double kRestJointToleranceRad = 0.12;   // 7 degrees
+constexpr double kRestTorsoToleranceM = 0.0005;   // 0.5 mm
+constexpr double kRestTorsoToleranceRot = 0.003;  // about 0.17 degrees, per rotation entry
 
 void init_ode_once() {
   static const bool initialised = [] {
@@ -83,6 +93,9 @@ struct DogWorld::Impl {
   void set_down_on_floor();
   void rotate_and_lift(double nose_up_pitch);
   void refresh_sensors();
+  void note_motion();
+  void watch_for_rest();
+  void come_to_rest();
   void place_hand();
   double cast(Vec3 origin, Vec3 direction, double max_length, RayHit* hit);
   int touch_value(bool pressed);
@@ -106,6 +119,7 @@ struct DogWorld::Impl {
   JointAngles target{};
   JointAngles previous_target{};
   std::array<bool, ers7::kJointCount> limp{};  // torque-free: no motor force at all
+  int limp_count = 0;
   int step_in_frame = 0;
   bool contacts_enabled = true;
   std::array<bool, ers7::kLegCount> paw_touching{};
@@ -123,6 +137,13 @@ struct DogWorld::Impl {
   std::int64_t frame_number = 0;
   Vec3 velocity_at_frame_start;
   WorldSample frame;
+
+  // Rest: the window's reference pose and how long the dog has kept to it.
+  bool at_rest = false;
+  int quiet_frames = 0;
+  JointAngles window_joints{};
+  BodyState window_torso;
+  std::int64_t resting_frames = 0;
 };
 
 DogWorld::Impl::Impl(const DogWorldConfig& cfg) : config(cfg) {
@@ -370,11 +391,46 @@ void DogWorld::Impl::refresh_sensors() {
   frame.ball_visible = ball_shown;
 }
 
+// Anything that can move a resting dog ends its rest and restarts the window.
+void DogWorld::Impl::note_motion() {
+  at_rest = false;
+  quiet_frames = 0;
+}
+
+void DogWorld::Impl::watch_for_rest() {
+  if (at_rest) return;
+  const bool still_targets = target == previous_target && limp_count == 0 && contacts_enabled;
+  bool within = still_targets && quiet_frames > 0;
+  for (int j = 0; within && j < ers7::kJointCount; ++j)
+    within = std::fabs(frame.joint_angles_rad[j] - window_joints[j]) <= kRestJointToleranceRad;
+  if (within) {
+    const Vec3& p = frame.torso.position;
+    const Vec3& p0 = window_torso.position;
+    within = std::fabs(p.x - p0.x) <= kRestTorsoToleranceM && std::fabs(p.y - p0.y) <= kRestTorsoToleranceM &&
+             std::fabs(p.z - p0.z) <= kRestTorsoToleranceM;
+    for (std::size_t i = 0; within && i < frame.torso.rotation.size(); ++i)
+      within = std::fabs(frame.torso.rotation[i] - window_torso.rotation[i]) <= kRestTorsoToleranceRot;
+  }
+  if (!within) {  // a new window starts here
+    quiet_frames = still_targets ? 1 : 0;
+    window_joints = frame.joint_angles_rad;
+    window_torso = frame.torso;
+    return;
+  }
+  if (++quiet_frames >= kRestWindowFrames) come_to_rest();
+}
+
+// The world is held as it is, velocities included, so a dog that moves again goes on
+// from exactly the state it rested in: a pause, not a change of state. (Zeroing the
+// velocities instead gave walks of the same spread of heading over 12 seeds.)
+void DogWorld::Impl::come_to_rest() { at_rest = true; }
+
 DogWorld::DogWorld(const DogWorldConfig& config) : impl_(std::make_unique<Impl>(config)), trainer_(*this) {}
 
 DogWorld::~DogWorld() = default;
 
 void DogWorld::set_joint_targets(const JointAngles& targets) {
+  if (targets != impl_->target) impl_->note_motion();
   impl_->previous_target = impl_->target;
   impl_->target = targets;
 }
@@ -388,6 +444,10 @@ void DogWorld::set_joint_targets(const double targets[ers7::kJointCount]) {
 void DogWorld::set_joint_limp(int joint, bool limp) {
   Impl& w = *impl_;
   const auto at = static_cast<std::size_t>(joint);
+  if (w.limp[at] != limp) {
+    w.note_motion();
+    w.limp_count += limp ? 1 : -1;
+  }
   w.limp[at] = limp;
   dJointSetHingeParam(w.dog.joints[at], dParamVel, 0.0);
   dJointSetHingeParam(w.dog.joints[at], dParamFMax, limp ? 0.0 : w.dog.servos[at].max_torque_nm);
@@ -397,12 +457,21 @@ bool DogWorld::joint_limp(int joint) const { return impl_->limp[static_cast<std:
 
 void DogWorld::step_frame() {
   Impl& w = *impl_;
-  for (w.step_in_frame = 0; w.step_in_frame < w.steps_per_frame; ++w.step_in_frame) w.step_physics();
-  w.step_in_frame = 0;
-  w.previous_target = w.target;  // a frame without new targets holds them
+  if (w.at_rest) {  // the clock runs on exactly as the steps would have moved it
+    for (int i = 0; i < w.steps_per_frame; ++i) w.time += w.config.physics_step_s;
+    ++w.resting_frames;
+  } else {
+    for (w.step_in_frame = 0; w.step_in_frame < w.steps_per_frame; ++w.step_in_frame) w.step_physics();
+    w.step_in_frame = 0;
+  }
   ++w.frame_number;
   w.refresh_sensors();
+  w.watch_for_rest();
+  w.previous_target = w.target;  // a frame without new targets holds them
 }
+
+bool DogWorld::at_rest() const { return impl_->at_rest; }
+std::int64_t DogWorld::resting_frames() const { return impl_->resting_frames; }
 
 const WorldSample& DogWorld::sensors() const { return impl_->frame; }
 double DogWorld::time_s() const { return impl_->time; }
@@ -428,6 +497,7 @@ std::size_t DogWorld::add_wall(const WallBox& wall) {
   dGeomSetRotation(box, rotation);
   dGeomSetData(box, &w.wall_tag);
   w.walls.push_back(box);
+  w.note_motion();
   w.wall_specs.push_back(wall);
   return w.walls.size() - 1;
 }

@@ -5,7 +5,7 @@ klopfdog_gtest(test_motion
   LABELS motion)
 
 klopfdog_gtest(test_sim_world
-  SOURCES test_sim_posture.cpp test_sim_walk.cpp test_sim_sensors.cpp test_sim_determinism.cpp
+  SOURCES test_sim_posture.cpp test_sim_walk.cpp test_sim_sensors.cpp test_sim_determinism.cpp test_sim_rest.cpp
   LIBS klopfdog_sim_world klopfdog_motion
   LABELS sim)
 

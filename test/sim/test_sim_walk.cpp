@@ -1,8 +1,12 @@
-// Walking forward and backward on the real ODE dog.
+// Walking forward and backward on the real ODE dog. The open-loop trot's heading is
+// chaotic: a small change anywhere (a solver seed, a rest before the walk) moves one
+// walk's sideways drift between about 0 % and 40 % (docs/simulator.md), so the
+// heading is judged over five seeds, by the median.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "sim_fixtures.hpp"
 
@@ -16,8 +20,8 @@ struct WalkResult {
   double lowest = 1.0;
 };
 
-WalkResult walk(motion::Motion direction, double seconds, double step_s = 0.002) {
-  DogWorldConfig config = config_for(motion::kStand);
+WalkResult walk(motion::Motion direction, double seconds, double step_s = 0.002, std::uint64_t seed = 7) {
+  DogWorldConfig config = config_for(motion::kStand, seed);
   config.physics_step_s = step_s;
   DrivenDog dog(motion::kStand, config);
   dog.run(0.5);
@@ -42,28 +46,34 @@ void report(const char* name, const WalkResult& r, double seconds) {
               r.along, r.along / seconds, r.sideways, r.least_upright, r.lowest);
 }
 
+// Each walk of five seeds goes at least `min_along` metres (signed: backward is
+// negative) and stays upright; the median sideways share stays under 20 %.
+void expect_walks_straight(const char* name, motion::Motion direction, double min_along, double step_s) {
+  std::vector<double> sideways_share;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const WalkResult r = walk(direction, 10.0, step_s, seed);
+    std::printf("seed %d ", static_cast<int>(seed));
+    report(name, r, 10.0);
+    EXPECT_GE(r.along / min_along, 1.0) << "seed " << seed;
+    EXPECT_GT(r.least_upright, 0.95) << "seed " << seed;
+    EXPECT_GT(r.lowest, 0.1) << "seed " << seed;
+    sideways_share.push_back(std::fabs(r.sideways / r.along));
+  }
+  std::sort(sideways_share.begin(), sideways_share.end());
+  std::printf("%s: median sideways %.0f %% of the way\n", name, 100 * sideways_share[2]);
+  EXPECT_LT(sideways_share[2], 0.2);
+}
+
 TEST(SimWalk, ForwardTenSecondsGoesAMetreStraightAndUpright) {
-  const WalkResult r = walk(motion::kWalkForward, 10.0);
-  report("walk forward", r, 10.0);
-  EXPECT_GE(r.along, 1.0);
-  EXPECT_LT(std::fabs(r.sideways), 0.2 * r.along);
-  EXPECT_GT(r.least_upright, 0.95);
-  EXPECT_GT(r.lowest, 0.1);
+  expect_walks_straight("walk forward", motion::kWalkForward, 1.0, 0.002);
 }
 
 TEST(SimWalk, BackwardTenSecondsGoesHalfAMetreBack) {
-  const WalkResult r = walk(motion::kWalkBackward, 10.0);
-  report("walk backward", r, 10.0);
-  EXPECT_LE(r.along, -0.5);
-  EXPECT_LT(std::fabs(r.sideways), 0.2 * std::fabs(r.along));
-  EXPECT_GT(r.least_upright, 0.95);
+  expect_walks_straight("walk backward", motion::kWalkBackward, -0.5, 0.002);
 }
 
 TEST(SimWalk, ForwardAlsoWalksAtTheOneMillisecondStep) {
-  const WalkResult r = walk(motion::kWalkForward, 10.0, 0.001);
-  report("walk forward at 1 ms", r, 10.0);
-  EXPECT_GE(r.along, 1.0);
-  EXPECT_LT(std::fabs(r.sideways), 0.2 * r.along);
+  expect_walks_straight("walk forward at 1 ms", motion::kWalkForward, 1.0, 0.001);
 }
 
 TEST(SimWalk, SittingDogStandsUpThenWalks) {

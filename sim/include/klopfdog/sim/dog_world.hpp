@@ -135,8 +135,12 @@ class DogWorld {
   // swings freely within its stops. Off again, the servo drives it to its target.
   void set_joint_limp(int joint, bool limp);
   bool joint_limp(int joint) const;
-  // Advances one 8 ms frame (several physics steps) and refreshes sensors().
+  // Advances one 8 ms frame (several physics steps) and refreshes sensors(). A dog at
+  // rest (its targets held and its pose unchanged for 0.2 s) is not integrated until
+  // new targets, a limp joint or a wall could move it: time goes on, it stays put.
   void step_frame();
+  bool at_rest() const;
+  std::int64_t resting_frames() const;  // frames spent at rest since construction
 
   const WorldSample& sensors() const;
   double time_s() const;
