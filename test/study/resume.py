@@ -106,6 +106,11 @@ def killed_run(out, extra=(), kept_before=0):
         if child.poll() is not None:
             fail(f"the run ended (exit {child.returncode}) before its progress file held another subject")
         time.sleep(0.01)
+    # The workers stopped first: left alone they would end soon anyway (writing to a
+    # closed pipe), stopped only their death with the parent can end them.
+    for worker in living_in_group(child.pid):
+        if worker != child.pid:
+            os.kill(worker, signal.SIGSTOP)
     os.kill(child.pid, signal.SIGKILL)
     child.wait()
     if os.path.exists(os.path.join(out, "trials.csv")):
@@ -117,15 +122,27 @@ def killed_run(out, extra=(), kept_before=0):
     return kept
 
 
+def living_in_group(group):
+    """Processes of the process group not yet dead (a zombie waits only to be reaped)."""
+    living = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[2]) == group and fields[0] != "Z":
+            living.append(int(pid))
+    return living
+
+
 def wait_for_workers(group):
     """The workers die with their parent (else they would race the resumed run)."""
-    for _ in range(600):
-        try:
-            os.killpg(group, 0)
-        except ProcessLookupError:
+    for _ in range(300):
+        if not living_in_group(group):
             return
         time.sleep(0.1)
-    fail("the workers outlived their killed parent")
+    fail(f"the workers outlived their killed parent: {living_in_group(group)}")
 
 
 def copy(killed, work, name):
