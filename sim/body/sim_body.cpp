@@ -1,6 +1,7 @@
 #include "klopfdog/sim/sim_body.hpp"
 #include "klopfdog/sim/nose_camera_scene.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -26,9 +27,35 @@ struct SimBody::Parts {
   CameraScene scene;
   int renders = 0;
   int skipped_renders = 0;
+  int repeated_views = 0;
+  CostSplit costs;
+  // The view of the last camera frame: the same view again gives the same sighting.
+  bool seen_any = false;
+  CameraPose seen_camera;
+  SceneBall seen_ball;
+  std::size_t seen_boxes = 0;
+  double seen_light = 1.0;
 };
 
 namespace {
+
+std::int64_t now_ns() noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+bool same_point(const SceneVector& a, const SceneVector& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+// Exactly the camera, ball and room of the picture before. The room's boxes are walls,
+// which never move once placed, so their count tells whether the room changed.
+bool same_view(const CameraScene& scene, const CameraPose& camera, const SceneBall& ball, std::size_t boxes,
+               double light) {
+  return same_point(scene.camera.position, camera.position) &&
+         same_point(scene.camera.forward, camera.forward) && same_point(scene.camera.up, camera.up) &&
+         same_point(scene.ball.centre, ball.centre) && scene.ball.visible == ball.visible &&
+         scene.boxes.size() == boxes && scene.light_level == light;
+}
 
 // The pose the dog is placed in: the motion module's own first frame, so that the
 // physics starts where the motion does.
@@ -103,7 +130,16 @@ GroundTruth SimBody::ground_truth() const {
   truth.time_s = s.time_s;
   truth.renders = parts_->renders;
   truth.skipped_renders = parts_->skipped_renders;
+  truth.repeated_views = parts_->repeated_views;
   return truth;
+}
+
+CostSplit SimBody::costs() const {
+  if (!parts_) return {};
+  CostSplit split = parts_->costs;
+  split.frames = parts_->world.sensors().frame_number;
+  split.resting_frames = parts_->world.resting_frames();
+  return split;
 }
 
 hal::Posture SimBody::posture() const noexcept {
@@ -122,7 +158,9 @@ void SimBody::step_frame(hal::SensorSample& sample) noexcept {
   double targets[ers7::kJointCount];
   parts_->executor.next_frame(targets);
   parts_->world.set_joint_targets(targets);
+  const std::int64_t start = now_ns();
   parts_->world.step_frame();
+  parts_->costs.physics_ns += now_ns() - start;
   const WorldSample& s = parts_->world.sensors();
   sample.joint_angles_rad = s.joint_angles_rad;
   sample.accelerometer_mps2 = {s.accelerometer_mps2.x, s.accelerometer_mps2.y, s.accelerometer_mps2.z};
@@ -145,15 +183,33 @@ void SimBody::update_camera(hal::SensorUpdate& frame) noexcept {
     return;
   }
   while (next_camera_time_s_ <= now + 1e-9) next_camera_time_s_ += 1.0 / config_.camera_fps;
-  fill_nose_camera_scene(parts_->world, parts_->scene);
+  Parts& p = *parts_;
+  fill_nose_camera_scene(p.world, p.scene);
+  // A dog at rest with the ball held still sees the same picture every frame: rendering
+  // and searching it again would give the same sighting, bit for bit.
+  if (p.seen_any && same_view(p.scene, p.seen_camera, p.seen_ball, p.seen_boxes, p.seen_light)) {
+    ++p.repeated_views;
+    frame.ball = last_ball_;
+    return;
+  }
+  p.seen_any = true;
+  p.seen_camera = p.scene.camera;
+  p.seen_ball = p.scene.ball;
+  p.seen_boxes = p.scene.boxes.size();
+  p.seen_light = p.scene.light_level;
   hal::BallSighting sighting;
   // Only the pixels the ball can cover are rendered and searched: the answer is the
   // full frame's (test/vision: BallRegion), at a fraction of the cost.
-  if (const auto region = ball_image_region(parts_->scene)) {
-    sighting = parts_->detector.detect(parts_->camera->render_region(parts_->scene, *region), *region);
-    ++parts_->renders;
+  if (const auto region = ball_image_region(p.scene)) {
+    const std::int64_t start = now_ns();
+    const cv::Mat& picture = p.camera->render_region(p.scene, *region);
+    const std::int64_t rendered = now_ns();
+    sighting = p.detector.detect(picture, *region);
+    p.costs.render_ns += rendered - start;
+    p.costs.detect_ns += now_ns() - rendered;
+    ++p.renders;
   } else {
-    ++parts_->skipped_renders;
+    ++p.skipped_renders;
   }
   last_ball_ = sighting;
   frame.ball = sighting;

@@ -1,5 +1,6 @@
 #include "klopfdog/study/sim_arena.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -93,7 +94,10 @@ const Observation& SimArena::advance() {
   const auto& stimuli = deriver_.derive(sensors_);
   bridge::to_message(sensors_, stimuli, update_);
   if (recorder_) recorder_->sensor_update(update_);
+  const auto start = std::chrono::steady_clock::now();
   brain_.on_update(update_);
+  brain_ns_ +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count();
   observation_.brain_stepped = brain_.active().last_frame_stepped();
   observation_.stimuli = stimuli;
   observe(sensors_);

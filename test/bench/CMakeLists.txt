@@ -37,3 +37,16 @@ target_link_libraries(bench_round_trip PRIVATE klopfdog_ers7_link)
 target_compile_definitions(bench_round_trip PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 add_dependencies(bench_round_trip klopfdog-brain klopfdog-body klopfdog-ers7-emulator)
 set_tests_properties(bench_round_trip.smoke PROPERTIES FIXTURES_REQUIRED multicast_route LABELS "benchmark;ers7;body")
+
+# Not a google benchmark: a whole study's rate and its time split (docs/study.md#throughput).
+add_executable(bench_study_throughput bench_study_throughput.cpp)
+klopfdog_warnings(bench_study_throughput)
+target_link_libraries(bench_study_throughput PRIVATE klopfdog_study_sim klopfdog_motion)
+target_compile_definitions(bench_study_throughput PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+                                                          KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")
+add_test(NAME bench_study_throughput.smoke COMMAND bench_study_throughput --subjects 1 --jobs 1 --split-subjects 1)
+set_tests_properties(bench_study_throughput.smoke PROPERTIES LABELS benchmark)
+add_test(NAME bench_study_scaling.smoke
+         COMMAND ${KLOPFDOG_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/study_scaling.py --bench $<TARGET_FILE:bench_study_throughput>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scaling-smoke --counts 1,2 --jobs 2)
+set_tests_properties(bench_study_scaling.smoke PROPERTIES LABELS benchmark)

@@ -201,6 +201,29 @@ TEST(SimBody, TheBallInFrontIsSeenAndAHiddenOneIsNot) {
   EXPECT_GT(dog.body.ground_truth().skipped_renders, 0) << "a hidden ball is never rendered";
 }
 
+// A resting dog's camera sees one view again and again: its sighting holds without a
+// render, and the first change of the view (the ball moved) is rendered and seen.
+TEST(SimBody, AStillViewIsSeenOnceAndAMovedBallIsSeenAgain) {
+  RunningBody dog;
+  dog.body.trainer().show_ball_in_front(0.35, 0.0, 0.2);
+  dog.run_s(1.0);
+  ASSERT_TRUE(dog.body.world().at_rest());
+  const hal::BallSighting still = dog.frame.ball;
+  ASSERT_TRUE(still.seen);
+  const int renders = dog.body.ground_truth().renders;
+  const int repeated = dog.body.ground_truth().repeated_views;
+  dog.run_s(2.0);
+  EXPECT_EQ(dog.body.ground_truth().renders, renders) << "a view seen before was rendered again";
+  EXPECT_GE(dog.body.ground_truth().repeated_views - repeated, 55) << "2 s at 30 frames a second";
+  EXPECT_EQ(dog.frame.ball.x, still.x);
+  EXPECT_EQ(dog.frame.ball.pixel_count, still.pixel_count);
+  dog.body.trainer().show_ball_in_front(0.35, 0.08, 0.2);  // to the dog's left: the left of the picture
+  dog.run_s(0.1);
+  EXPECT_GT(dog.body.ground_truth().renders, renders);
+  EXPECT_TRUE(dog.frame.ball.seen);
+  EXPECT_LT(dog.frame.ball.x, still.x - 0.05);
+}
+
 TEST(SimBody, ForwardBackwardAndSitMoveTheDogAsCommanded) {
   RunningBody dog;
   dog.run_s(0.5);

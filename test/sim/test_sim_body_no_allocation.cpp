@@ -67,8 +67,14 @@ TEST(SimBodyNoAllocation, ARenderedCameraFrameAllocatesOnlyInsideMesaAndConnecte
   const int renders_before = dog.body.ground_truth().renders;
   const long updates_before = dog.updates_read;
   test::AllocationScope scope;
-  dog.run_s(10.0);
-  EXPECT_EQ(dog.updates_read - updates_before, test::RunningBody::updates_in_s(10.0));
+  // The trainer moves the ball a little every update: a standing dog at rest would
+  // otherwise see one view again and again, and nothing would be rendered.
+  const int updates = test::RunningBody::updates_in_s(10.0);
+  for (int i = 0; i < updates; ++i) {
+    dog.body.trainer().show_ball_in_front(0.4, 0.0005 * (i % 40), 0.2);
+    dog.run_s(0.032);
+  }
+  EXPECT_EQ(dog.updates_read - updates_before, updates);
   const long allocations = scope.count();
   const int renders = dog.body.ground_truth().renders - renders_before;
   ASSERT_GT(renders, 250);

@@ -7,6 +7,7 @@
 // still may, and why).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
 
@@ -36,6 +37,18 @@ struct GroundTruth {
   double time_s = 0.0;
   int renders = 0;          // camera frames rendered so far
   int skipped_renders = 0;  // camera frames skipped because the ball could not be in view
+  int repeated_views = 0;   // camera frames that saw exactly the view before: its sighting holds
+};
+
+// Where the body's time went since configure(), on the steady clock: for benchmarks
+// (test/bench/bench_study_throughput.cpp). Read on every update, it costs two clock
+// reads per 8 ms frame and two per camera frame.
+struct CostSplit {
+  std::int64_t physics_ns = 0;  // the world's frames, at rest or not
+  std::int64_t render_ns = 0;   // the nose camera's pictures
+  std::int64_t detect_ns = 0;   // the ball detector on them
+  std::int64_t frames = 0;
+  std::int64_t resting_frames = 0;  // frames the world spent at rest (not integrated)
 };
 
 class SimBody final : public hal::Body {
@@ -51,6 +64,7 @@ class SimBody final : public hal::Body {
   Trainer& trainer();
   DogWorld& world();
   GroundTruth ground_truth() const;
+  CostSplit costs() const;
   // What the nose camera sees now (BGR, 208 x 160), rendered on request for people
   // to look at; empty when the camera is off.
   const cv::Mat& camera_image();

@@ -43,6 +43,8 @@ class SimArena final : public Arena {
   bool record(ChannelRecorder* recorder) override;
 
   sim::SimBody& body() { return *body_; }
+  // The brain's share of this arena's time (steady clock), beside body().costs().
+  std::int64_t brain_ns() const { return brain_ns_; }
 
  private:
   // The brain's messages in process: its commands drive the body, and everything goes
@@ -66,6 +68,7 @@ class SimArena final : public Arena {
   BodySink sink_;
   bridge::BrainRunner brain_;
   ChannelRecorder* recorder_ = nullptr;
+  std::int64_t brain_ns_ = 0;
   std::vector<std::string> action_names_;
   hal::SensorUpdate sensors_;  // the HAL's view of the last update
   lcmt_sensor_frame update_;   // the same update as the body publishes it
