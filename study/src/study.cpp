@@ -207,9 +207,9 @@ int next_subject(int fd) {
   }
 }
 
-// A worker: asks for nothing, is sent one subject index at a time and answers each
-// with the subject's rows as CSV lines, then "done INDEX"; ends when the parent
-// closes its request pipe.
+// A worker: sent one subject index at a time on `in`, it answers each on `out` with
+// the subject's rows as CSV lines, then "done INDEX"; the parent's answer to that is
+// the next index. It ends when the parent closes `in` (no subjects left).
 [[noreturn]] void worker(const StudyConfig& config, int in, int out) {
   try {
     for (int index = next_subject(in); index >= 0; index = next_subject(in)) {

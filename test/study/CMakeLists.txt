@@ -51,7 +51,7 @@ set_tests_properties(study.sweep PROPERTIES LABELS "study;cli;long;sweep" TIMEOU
 
 # klopfdog experiment killed (SIGKILL) mid-study and resumed: the trials of a run without
 # interruption, byte for byte, without running the finished subjects again; --resume with
-# other options refused, a half-written progress file, progress.log (about 40 s; 4 subjects,
+# other options refused, a half-written progress file, progress.log (about 20 s alone, 50 s beside other builds; 4 subjects,
 # finding only: long, as the sanitizers would make it minutes).
 add_test(NAME study.resume COMMAND ${KLOPFDOG_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/resume.py $<TARGET_FILE:klopfdog>)
 set_tests_properties(study.resume PROPERTIES LABELS "study;cli;long" TIMEOUT 300)
