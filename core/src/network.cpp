@@ -88,18 +88,16 @@ struct Network::Step {
     if (kModel == Model::paper && !changed) std::copy(activity, activity + neurons, previous);
   }
 
-  // One pass over the inputs accumulates every neuron's sum, each in input order.
   template <int kInputs, int kNeurons>
   static void weigh(const Network& network, const double* stimuli, double* activities) noexcept {
     const int inputs = fixed_or<kInputs>(network.inputs_);
     const int neurons = fixed_or<kNeurons>(network.neurons_);
-    const double* net = network.net_.data();  // column-major: one input's synapses side by side
-    double sums[kNeurons > 0 ? kNeurons : kMaxNeurons];
-    for (int j = 0; j < neurons; ++j) sums[j] = -network.neuron_threshold_;
-    for (int i = 0; i < inputs; ++i) {
-      for (int j = 0; j < neurons; ++j) sums[j] += net[i * neurons + j] * stimuli[i];
+    const double* net = network.net_.data();  // column-major: input i of neuron j at i * neurons + j
+    for (int j = 0; j < neurons; ++j) {
+      double sum = -network.neuron_threshold_;
+      for (int i = 0; i < inputs; ++i) sum += net[i * neurons + j] * stimuli[i];
+      activities[j] = std::clamp(sum, 0.0, 1.0);
     }
-    for (int j = 0; j < neurons; ++j) activities[j] = std::clamp(sums[j], 0.0, 1.0);
   }
 
   // The largest activity wins if it exceeds theta; on a tie the neuron declared
@@ -145,8 +143,9 @@ struct Network::Step {
 
   // Each synapse reads its ring (steps t-1 ... t-tau, t-tau at head_) before writing
   // its |w(t)| over step t-tau's; with no input changed now there is nothing to write.
+  // Inlined into learn(), which then loads the network's sizes and bounds once a step.
   template <Model kModel, int kInputs, int kNeurons, int kTau>
-  static void learn_neuron(Network& network, int neuron) noexcept {
+  [[gnu::always_inline]] static void learn_neuron(Network& network, int neuron) noexcept {
     constexpr bool kInhibitory = kModel == Model::klopf1988;
     const double activity_change = network.activity_(neuron) - network.previous_activity_(neuron);
     const bool remember = network.any_change_now_;

@@ -5,6 +5,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -64,20 +65,43 @@ double thread_ns() {
   return static_cast<double>(now.tv_sec) * 1e9 + static_cast<double>(now.tv_nsec);
 }
 
-// CPU nanoseconds per step of `steps` floor steps over the stream, from a fresh floor.
-template <Model kModel>
-double floor_ns(const std::vector<double>& inputs, benchmark::IterationCount steps) {
-  FloorNetwork<kModel> floor(klopfdog::test::natural_training_brain(kModel));
+// Runs one pass over the stream (kSteps steps); returns this thread's CPU ns per step.
+template <typename Stepper>
+double pass_ns(const std::vector<double>& inputs, Stepper&& step) {
   const double start = thread_ns();
-  for (benchmark::IterationCount t = 0; t < steps; ++t) {
-    benchmark::DoNotOptimize(floor.step(&inputs[(static_cast<std::size_t>(t) & (kSteps - 1)) * kInputs]));
-  }
-  return (thread_ns() - start) / static_cast<double>(steps);
+  for (std::size_t t = 0; t < kSteps; ++t) benchmark::DoNotOptimize(step(&inputs[t * kInputs]));
+  return (thread_ns() - start) / static_cast<double>(kSteps);
 }
 
-// The core's step. Right after it, the floor runs as many steps over the same stream,
-// so `ratio` (core / floor, CPU time per step) compares two timings taken under the
-// same load.
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+struct PairTimes {
+  double core_ns;
+  double floor_ns;
+  double ratio;
+};
+
+// A core and a floor step through the stream in turn, one pass each per round, so
+// both see the same load; medians over the rounds.
+template <Model kModel>
+PairTimes time_pair(const std::vector<double>& inputs, int rounds) {
+  const auto config = klopfdog::test::natural_training_brain(kModel);
+  Network network(config);
+  FloorNetwork<kModel> floor(config);
+  std::vector<double> core_ns, floor_ns, ratios;
+  for (int round = 0; round < rounds; ++round) {
+    core_ns.push_back(pass_ns(inputs, [&](const double* x) { return network.step({x, kInputs}); }));
+    floor_ns.push_back(pass_ns(inputs, [&](const double* x) { return floor.step(x); }));
+    ratios.push_back(core_ns.back() / floor_ns.back());
+  }
+  return {median(core_ns), median(floor_ns), median(ratios)};
+}
+
+// The core's step. Its counters come from time_pair: `ratio` is core / floor in CPU
+// time per step, measured in alternation.
 template <Model kModel>
 void core_step(benchmark::State& state, double change_probability) {
   const auto inputs = session_inputs(change_probability);
@@ -87,15 +111,14 @@ void core_step(benchmark::State& state, double change_probability) {
   }
   Network network(klopfdog::test::natural_training_brain(kModel));
   std::size_t t = 0;
-  const double start = thread_ns();
   for (auto _ : state) {
     benchmark::DoNotOptimize(network.step({&inputs[(t++ & (kSteps - 1)) * kInputs], kInputs}));
   }
-  const double core = (thread_ns() - start) / static_cast<double>(state.iterations());
-  const double floor = floor_ns<kModel>(inputs, state.iterations());
-  state.counters["core_ns"] = core;
-  state.counters["floor_ns"] = floor;
-  state.counters["ratio"] = core / floor;
+  // A brief run (the ctest smoke run) gets a brief comparison too.
+  const PairTimes pair = time_pair<kModel>(inputs, state.iterations() < 1000000 ? 3 : 101);
+  state.counters["core_ns"] = pair.core_ns;
+  state.counters["floor_ns"] = pair.floor_ns;
+  state.counters["ratio"] = pair.ratio;
   state.counters["state_bytes"] = static_cast<double>(network.state_bytes());
 }
 
