@@ -435,13 +435,7 @@ void Ers7Body::Link::on_session_frame(const FrameView& view) {
     events.push(event);
   } else if (decode_health(view, &robot_health)) {
     health.robot_rejected = std::max<long long>(health.robot_rejected, robot_health.rejected);
-    const openr::HealthReport& report = robot_health.report;
-    health.robot_battery_percent = report.battery_percent;
-    health.robot_temperature_c = report.temperature_c;
-    health.robot_battery_low = report.battery_low;
-    health.robot_over_temperature = report.over_temperature;
-    health.robot_paused = report.paused;
-    health.robot_fallen = report.fallen;
+    health.robot_report = robot_health.report;
   } else if (decode_pong(view, &pong)) {
     health.round_trip_ms = static_cast<double>(now_us() - pong.pc_time_us) / 1000.0;
     round_trip_sum_ms += health.round_trip_ms;

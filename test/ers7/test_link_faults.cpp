@@ -124,18 +124,18 @@ TEST(Ers7Link, TheRobotsBatteryAndTemperatureReachThePc) {
   Pc pc(dog.port(), key);
   auto& [body, controller] = pc;
   controller.run(700ms, actions::kNone);
-  EXPECT_EQ(body.link_health().robot_battery_percent, 100);
-  EXPECT_FALSE(body.link_health().robot_battery_low);
+  EXPECT_EQ(body.link_health().robot_report.battery_percent, 100);
+  EXPECT_FALSE(body.link_health().robot_report.battery_low);
   dog.with([](test::EmulatedDog& d) {
     d.runtime.set_battery_percent(7);
     d.runtime.set_temperature_c(61.5);
   });
   controller.run(800ms, actions::kNone);
   const auto health = body.link_health();
-  EXPECT_EQ(health.robot_battery_percent, 7);
-  EXPECT_NEAR(health.robot_temperature_c, 61.5, 0.06);  // the robot reads 0.1 K steps
-  EXPECT_TRUE(health.robot_battery_low);
-  EXPECT_TRUE(health.robot_over_temperature);
+  EXPECT_EQ(health.robot_report.battery_percent, 7);
+  EXPECT_NEAR(health.robot_report.temperature_c, 61.5, 0.06);  // the robot reads 0.1 K steps
+  EXPECT_TRUE(health.robot_report.battery_low);
+  EXPECT_TRUE(health.robot_report.over_temperature);
 }
 
 TEST(Ers7Link, ALossyLinkDropsDuplicatesDelaysAndReordersFramesAndTheSessionHolds) {

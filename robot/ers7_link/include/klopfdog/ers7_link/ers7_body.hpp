@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "klopfdog/robot/hal.hpp"
+#include "link.hpp"
 
 namespace klopfdog::ers7_link {
 
@@ -40,6 +41,15 @@ std::vector<std::uint8_t> load_key_file(const std::string& path);
 enum class LinkState : std::uint8_t { kConnecting, kUp, kDown };
 const char* link_state_name(LinkState state);
 
+// What LinkHealth holds before the robot's first health report: battery and temperature
+// -1 (unknown), every flag false.
+inline openr::HealthReport no_robot_report() {
+  openr::HealthReport report{};
+  report.battery_percent = -1;
+  report.temperature_c = -1.0;
+  return report;
+}
+
 struct LinkHealth {
   LinkState state = LinkState::kConnecting;
   double round_trip_ms = -1.0;       // the last heartbeat's; -1 before any
@@ -59,10 +69,9 @@ struct LinkHealth {
   long long bytes_sent = 0;
   int camera_width = 0, camera_height = 0, camera_fps = 0;
   std::string last_problem;  // why the link last went down, or ""
-  // The robot's own health report (sent every 256 ms and on every change): -1 before the first.
-  int robot_battery_percent = -1;
-  double robot_temperature_c = -1.0;
-  bool robot_battery_low = false, robot_over_temperature = false, robot_paused = false, robot_fallen = false;
+  // The robot's own health report, kept whole as it came (sent every 256 ms and on every
+  // change); before the first, no_robot_report().
+  openr::HealthReport robot_report = no_robot_report();
 
   long long rejected() const {
     return rejected_malformed + rejected_crc + rejected_unauthenticated + rejected_replayed +
