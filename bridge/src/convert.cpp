@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "klopfdog/robot/touch_fields.hpp"
+
 namespace klopfdog::bridge {
 
 namespace {
@@ -11,11 +13,7 @@ void to_sample(const hal::SensorSample& in, lcmt_sensor_sample& out) noexcept {
   std::copy(in.accelerometer_mps2.begin(), in.accelerometer_mps2.end(), out.accelerometer);
   for (int leg = 0; leg < ers7::kLegCount; ++leg)
     out.paw_contact[leg] = in.paw_contact[static_cast<std::size_t>(leg)] ? 1 : 0;
-  out.head_touch = in.head_touch;
-  out.back_front_touch = in.back_front_touch;
-  out.back_middle_touch = in.back_middle_touch;
-  out.back_rear_touch = in.back_rear_touch;
-  out.chin = in.chin ? 1 : 0;
+  hal::copy_touch_sensors(in, out);
   out.chest_distance = in.chest_distance_m;
   out.head_near_distance = in.head_near_distance_m;
   out.head_far_distance = in.head_far_distance_m;
@@ -26,11 +24,7 @@ void from_sample(const lcmt_sensor_sample& in, hal::SensorSample& out) noexcept 
   std::copy(in.accelerometer, in.accelerometer + 3, out.accelerometer_mps2.begin());
   for (int leg = 0; leg < ers7::kLegCount; ++leg)
     out.paw_contact[static_cast<std::size_t>(leg)] = in.paw_contact[leg] != 0;
-  out.head_touch = in.head_touch;
-  out.back_front_touch = in.back_front_touch;
-  out.back_middle_touch = in.back_middle_touch;
-  out.back_rear_touch = in.back_rear_touch;
-  out.chin = in.chin != 0;
+  hal::copy_touch_sensors(in, out);
   out.chest_distance_m = in.chest_distance;
   out.head_near_distance_m = in.head_near_distance;
   out.head_far_distance_m = in.head_far_distance;

@@ -19,6 +19,7 @@
 #include <system_error>
 
 #include "klopfdog/robot/motion.hpp"
+#include "klopfdog/robot/touch_fields.hpp"
 #include "klopfdog/robot/vision.hpp"
 #include "openssl_mac.hpp"
 #include "pc_session.hpp"
@@ -86,11 +87,7 @@ void convert(const openr::LinkSensorFrame& in, const hal::BallSighting& ball, ha
     for (int a = 0; a < 3; ++a) h.accelerometer_mps2[static_cast<std::size_t>(a)] = s.accel_um_s2[a] * 1e-6;
     for (int leg = 0; leg < ers7::kLegCount; ++leg)
       h.paw_contact[static_cast<std::size_t>(leg)] = s.paw[leg] != 0;
-    h.head_touch = s.head_touch;
-    h.back_front_touch = s.back_front_touch;
-    h.back_middle_touch = s.back_middle_touch;
-    h.back_rear_touch = s.back_rear_touch;
-    h.chin = s.chin != 0;
+    hal::copy_touch_sensors(s, h);
     h.chest_distance_m = s.chest_um * 1e-6;
     h.head_near_distance_m = s.head_near_um * 1e-6;
     h.head_far_distance_m = s.head_far_um * 1e-6;
