@@ -16,9 +16,8 @@ double clamp_unit(double value) noexcept {
 }
 
 // A size given as a template argument is known at compile time (0: the network's own),
-// so the study's shapes get loops of fixed length that the compiler unrolls and keeps
-// in registers. Every shape runs the same code in the same order: the results are
-// bit-identical.
+// so the study's shapes get loops of fixed trip count and constant strides. Every shape
+// runs the same code in the same order: the results are bit-identical.
 template <int kFixed>
 constexpr int fixed_or(int size) noexcept {
   return kFixed > 0 ? kFixed : size;
