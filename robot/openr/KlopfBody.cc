@@ -252,18 +252,18 @@ void KlopfBody::read_samples(OSensorFrameVectorData& vector) {
     for (int s = 0; s < kBodySensorCount; ++s) {
       value[s] = sensor_index_[s] < 0 ? 0 : vector.GetData(sensor_index_[s])->frame[k].value;
     }
-    sample.accel_um_s2[0] = value[kAccelForward];
-    sample.accel_um_s2[1] = value[kAccelLeft];
-    sample.accel_um_s2[2] = value[kAccelUp];
-    sample.head_touch = value[kHeadTouch];
-    sample.back_front_touch = value[kBackFrontTouch];
-    sample.back_middle_touch = value[kBackMiddleTouch];
-    sample.back_rear_touch = value[kBackRearTouch];
-    sample.chin = value[kChinSwitch];
-    for (int leg = 0; leg < ers7::kLegCount; ++leg) sample.paw[leg] = value[kPawLeftFront + leg];
-    sample.chest_um = value[kChestIr];
-    sample.head_near_um = value[kHeadNearIr];
-    sample.head_far_um = value[kHeadFarIr];
+    sample.accel_um_s2[0] = value[ers7::kAccelForward];
+    sample.accel_um_s2[1] = value[ers7::kAccelLeft];
+    sample.accel_um_s2[2] = value[ers7::kAccelUp];
+    sample.head_touch = value[ers7::kHeadTouch];
+    sample.back_front_touch = value[ers7::kBackFrontTouch];
+    sample.back_middle_touch = value[ers7::kBackMiddleTouch];
+    sample.back_rear_touch = value[ers7::kBackRearTouch];
+    sample.chin = value[ers7::kChin];
+    for (int leg = 0; leg < ers7::kLegCount; ++leg) sample.paw[leg] = value[ers7::kPawLeftFront + leg];
+    sample.chest_um = value[ers7::kChestIr];
+    sample.head_near_um = value[ers7::kHeadNearIr];
+    sample.head_far_um = value[ers7::kHeadFarIr];
   }
   const LinkSample& latest = frame_.samples[ers7::kFramesPerUpdate - 1];
   for (int j = 0; j < ers7::kJointCount; ++j) measured_[j] = latest.joint_urad[j] / kMicro;

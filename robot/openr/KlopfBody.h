@@ -18,6 +18,7 @@
 #include "ant_link.hpp"
 #include "def.h"
 #include "klopfdog/robot/actions.hpp"
+#include "klopfdog/robot/ers7_sensors.hpp"
 #include "klopfdog/robot/motion.hpp"
 #include "link.hpp"
 #include "safety.hpp"
@@ -25,25 +26,9 @@
 namespace klopfdog {
 namespace openr {
 
-/* The sensors the object reads besides the joints. */
-enum BodySensor {
-  kAccelForward = 0,
-  kAccelLeft,
-  kAccelUp,
-  kChestIr,
-  kHeadTouch,
-  kBackFrontTouch,
-  kBackMiddleTouch,
-  kBackRearTouch,
-  kChinSwitch,
-  kHeadNearIr,
-  kHeadFarIr,
-  kPawLeftFront,
-  kPawRightFront,
-  kPawLeftBack,
-  kPawRightBack,
-  kBodySensorCount
-};
+/* The sensors the object reads besides the joints: every one before the wireless LAN
+ * switch, in ers7::Sensor order. */
+const int kBodySensorCount = ers7::kWirelessSwitch;
 
 extern const char* const kJointLocators[ers7::kJointCount];
 extern const char* const kSensorLocators[kBodySensorCount];

@@ -11,32 +11,17 @@
 #include <cstdint>
 
 #include "klopfdog/robot/ers7.hpp"
+#include "klopfdog/robot/ers7_sensors.hpp"
 
 namespace openr_host {
 
 // The ERS-7's primitives (Model Information for ERS-7, appendix A.1).
 enum class PrimitiveKind { kJoint, kEar, kLed2, kLed3, kSensor, kCamera, kSpeaker, kMic };
 
-enum class SensorChannel : int {
-  kAccelForward = 0,
-  kAccelLeft,
-  kAccelUp,
-  kChestIr,
-  kHeadTouch,
-  kBackFrontTouch,
-  kBackMiddleTouch,
-  kBackRearTouch,
-  kChin,
-  kHeadNearIr,
-  kHeadFarIr,
-  kPawLeftFront,
-  kPawRightFront,
-  kPawLeftBack,
-  kPawRightBack,
-  kWirelessSwitch,
-  kCount
-};
-inline constexpr int kSensorChannelCount = static_cast<int>(SensorChannel::kCount);
+// The sensor vector's channels: the ERS-7's sensors in ers7::Sensor's order, the one list
+// klopfdog's body object reads them by.
+using SensorChannel = klopfdog::ers7::Sensor;
+inline constexpr int kSensorChannelCount = klopfdog::ers7::kSensorCount;
 
 // The ears (Joint4: two states, a plunger each), left then right. Kinematic only: the
 // angle an ear is drawn and logged at in ojoint4_STATE1 (ours; Sony gives none).
@@ -70,6 +55,7 @@ struct JointGain {
   bool touched = false;  // no gain call yet: the joint holds where the world placed it
   bool enabled = false;  // EnableJointGain; DisableJointGain clears it and the values
   std::uint16_t p = 0, i = 0, d = 0, p_shift = 0, i_shift = 0, d_shift = 0;
+
 };
 
 // What the objects have switched on.
