@@ -58,14 +58,8 @@ constexpr std::uint16_t kStandardGain[klopfdog::ers7::kJointCount][6] = {
 std::array<JointGain, klopfdog::ers7::kJointCount> standard_gains() {
   std::array<JointGain, klopfdog::ers7::kJointCount> gains{};
   for (int j = 0; j < klopfdog::ers7::kJointCount; ++j) {
-    JointGain& g = gains[static_cast<std::size_t>(j)];
     const auto& s = kStandardGain[j];
-    g.p = s[0];
-    g.i = s[1];
-    g.d = s[2];
-    g.p_shift = s[3];
-    g.i_shift = s[4];
-    g.d_shift = s[5];
+    gains[static_cast<std::size_t>(j)].set_values(s[0], s[1], s[2], s[3], s[4], s[5]);
   }
   return gains;
 }
@@ -278,17 +272,6 @@ openr_host::JointGain& recorded_gain(openr_host::CallKind kind, int joint) {
   return r.power_state().gain[static_cast<std::size_t>(joint)];
 }
 
-openr_host::JointGain with_values(openr_host::JointGain g, word pg, word ig, word dg, word ps, word is,
-                                  word ds) {
-  g.p = pg;
-  g.i = ig;
-  g.d = dg;
-  g.p_shift = ps;
-  g.i_shift = is;
-  g.d_shift = ds;
-  return g;
-}
-
 template <typename Vector>
 Vector* new_vector(std::size_t elements, std::size_t info_size, std::size_t data_size, ODataType type,
                    MemoryRegionID* memID) {
@@ -406,7 +389,7 @@ OStatus SetJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word p
   return for_joints(primitiveID, [=](int joint) {
     openr_host::JointGain& g = recorded_gain(openr_host::CallKind::kSetJointGain, joint);
     if (!g.enabled) return oGAIN_DISABLED;
-    g = with_values(g, pg, ig, dg, ps, is, ds);
+    g.set_values(pg, ig, dg, ps, is, ds);
     return oSUCCESS;
   });
 }
@@ -415,7 +398,7 @@ OStatus RegisterDefaultJointGain(OPrimitiveID primitiveID, word pg, word ig, wor
                                  word ds) {
   return for_joints(primitiveID, [=](int joint) {
     openr_host::JointGain& g = runtime().impl().default_gain[static_cast<std::size_t>(joint)];
-    g = with_values(g, pg, ig, dg, ps, is, ds);
+    g.set_values(pg, ig, dg, ps, is, ds);
     return oSUCCESS;
   });
 }

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <tuple>
 
 #include "klopfdog/robot/ers7.hpp"
 #include "klopfdog/robot/ers7_sensors.hpp"
@@ -56,6 +57,11 @@ struct JointGain {
   bool enabled = false;  // EnableJointGain; DisableJointGain clears it and the values
   std::uint16_t p = 0, i = 0, d = 0, p_shift = 0, i_shift = 0, d_shift = 0;
 
+  // The six values in OPENR::SetJointGain's order; touched and enabled stay as they are.
+  void set_values(std::uint16_t pg, std::uint16_t ig, std::uint16_t dg, std::uint16_t ps, std::uint16_t is,
+                  std::uint16_t ds) {
+    std::tie(p, i, d, p_shift, i_shift, d_shift) = std::tie(pg, ig, dg, ps, is, ds);
+  }
 };
 
 // What the objects have switched on.
