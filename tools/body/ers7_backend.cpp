@@ -85,13 +85,12 @@ void Ers7Backend::publish_link_health(std::int64_t utime) {
   message_.robot_rejected = health.robot_rejected;
   message_.receive_bytes_per_s =
       seconds > 0 ? static_cast<double>(health.bytes_received - last_bytes_) / seconds : 0.0;
-  const openr::HealthReport& robot = health.robot_report;
-  message_.battery_percent = robot.battery_percent;
-  message_.temperature_c = robot.temperature_c;
-  message_.battery_low = robot.battery_low;
-  message_.over_temperature = robot.over_temperature;
-  message_.paused = robot.paused;
-  message_.fallen = robot.fallen;
+  message_.battery_percent = health.robot_report.battery_percent;
+  message_.temperature_c = health.robot_report.temperature_c;
+  message_.battery_low = health.robot_report.battery_low;
+  message_.over_temperature = health.robot_report.over_temperature;
+  message_.paused = health.robot_report.paused;
+  message_.fallen = health.robot_report.fallen;
   message_.text = health.last_problem;
   publisher_.publish(channels_.link_health, message_);
   if (health.state != last_state_) {
