@@ -240,7 +240,16 @@ TEST(BodyBrain, TheBodySurvivesMalformedMessagesOnEveryChannelItHears) {
       lcm_publish(sender.lcm(), channel.c_str(), huge.data(),
                   static_cast<unsigned>(huge.size()));  // oversized
       sent += 3;
-      std::this_thread::sleep_for(5ms);  // a burst would overflow the socket's buffer: UDP loss, not ours
+      // Each round is counted before the next is sent, so the socket's buffer never
+      // holds more than one: a burst of rounds overflows it whenever the body is not
+      // scheduled for a while, and that is UDP's loss, not the body's.
+      ASSERT_TRUE(person.wait_for(
+          [&] {
+            const auto& h = person.body_heartbeat();
+            return h && h->dropped_malformed + h->dropped_invalid >= sent;
+          },
+          5s))
+          << "a round of garbage on " << channel << " was not all counted";
     }
   }
   lcm_publish(sender.lcm(), channels.action_command.c_str(), valid.data(),
