@@ -47,15 +47,31 @@ class Trainer : public test::BodyWatcher {
     send(on ? lcmt_trainer_command::KIND_HAND_AT_CHEST : lcmt_trainer_command::KIND_HAND_AWAY);
   }
 
-  // A person's pairing: the button, then the US 0.2 s later, both held about a second.
-  void pair(const char* button, const std::function<void(bool)>& us) {
+  // Whether the body's latest frame shows `stimulus` (a name of hal::kStimulusNames) on.
+  bool stimulus_on(const char* stimulus) const {
+    if (!frame()) return false;
+    for (int i = 0; i < 8; ++i)
+      if (frame()->stimulus_names[i] == stimulus) return frame()->stimuli[i] > 0.5;
+    return false;
+  }
+
+  // A person's pairing: the button, then the US 0.2 s after the body felt the button,
+  // both held about a second. The gap is counted from the frame that shows the button,
+  // not from when it was sent: the brain learns only from a CS that leads the US by one
+  // to tau brain steps (96..480 ms), and a trainer that lags the body by a few frames
+  // would otherwise send the US into the same step as the button.
+  // Returns false when the body never showed the button or the US.
+  [[nodiscard]] bool pair(const char* button, const char* us_stimulus, const std::function<void(bool)>& us) {
     press(button);
+    const bool button_felt = wait_for([&] { return stimulus_on(button); });
     wait_body_s(0.2);
     us(true);
+    const bool us_felt = wait_for([&] { return stimulus_on(us_stimulus); });
     wait_body_s(1.0);
     us(false);
     release(button);
     wait_body_s(2.5);
+    return button_felt && us_felt;
   }
 
   const std::optional<lcmt_heartbeat>& body_heartbeat() const { return body_heartbeat_; }
@@ -81,7 +97,10 @@ TEST(BodyBrain, ATrainerConditionsTheDogOverLcmAndTheButtonAloneWorks) {
   const auto url = test::test_url(7711);
   Trainer person(url);
   auto brain = start_brain(url);
-  auto body = start_body(url);
+  // Wall pace: a person's timing is in wall time. In lockstep the body runs some 25 times
+  // faster than real time, so a trainer descheduled for 10 ms under load lets a quarter
+  // of a second of the dog's life pass, which can push a US out of the CS's window.
+  auto body = start_body(url, "wall");
   ASSERT_TRUE(brain.started() && body.started());
   ASSERT_TRUE(person.wait_body_s(1.0)) << "no frames from the body";
 
@@ -94,9 +113,11 @@ TEST(BodyBrain, ATrainerConditionsTheDogOverLcmAndTheButtonAloneWorks) {
 
   // back_middle with the chin (sit), three times.
   for (int i = 0; i < 3; ++i)
-    person.pair("back_middle", [&](bool on) { on ? person.press("chin") : person.release("chin"); });
+    ASSERT_TRUE(person.pair("back_middle", "chin",
+                            [&](bool on) { on ? person.press("chin") : person.release("chin"); }));
   // back_rear with a hand at the chest (backward), three times; this also stands the dog up.
-  for (int i = 0; i < 3; ++i) person.pair("back_rear", [&](bool on) { person.hand_at_chest(on); });
+  for (int i = 0; i < 3; ++i)
+    ASSERT_TRUE(person.pair("back_rear", "chest", [&](bool on) { person.hand_at_chest(on); }));
   ASSERT_NE(person.posture(), kSitting);
 
   person.press("back_middle");  // the button alone
@@ -196,10 +217,11 @@ TEST(BodyBrain, TheBrainKeepsWhatItLearnedWhenTheBodyRestarts) {
   Trainer person(url);
   auto brain = start_brain(url);
   {
-    auto body = start_body(url);
+    auto body = start_body(url, "wall");  // a person's timing, as in the first test
     ASSERT_TRUE(person.wait_body_s(1.0));
     for (int i = 0; i < 3; ++i)
-      person.pair("back_middle", [&](bool on) { on ? person.press("chin") : person.release("chin"); });
+      ASSERT_TRUE(person.pair("back_middle", "chin",
+                              [&](bool on) { on ? person.press("chin") : person.release("chin"); }));
     body.signal(SIGTERM);
     EXPECT_EQ(body.wait(), 0);
   }
@@ -218,7 +240,10 @@ TEST(BodyBrain, TheBrainKeepsWhatItLearnedWhenTheBodyRestarts) {
 TEST(BodyBrain, TheBodySurvivesMalformedMessagesOnEveryChannelItHears) {
   const auto url = test::test_url(7714);
   Trainer person(url);
-  auto body = start_body(url, "fast");
+  // Wall pace: a fast body floods the group with its own frames (every LCM socket on
+  // it receives them), and the garbage would be lost to UDP among them (3 of 36 in
+  // 4 of 6 runs on an idle machine), which says nothing about how the body drops it.
+  auto body = start_body(url, "wall");
   ASSERT_TRUE(person.wait_body_s(0.5));
   bridge::LcmTransport sender(url);
   const bridge::Channels channels;
@@ -249,7 +274,10 @@ TEST(BodyBrain, TheBodySurvivesMalformedMessagesOnEveryChannelItHears) {
             return h && h->dropped_malformed + h->dropped_invalid >= sent;
           },
           5s))
-          << "a round of garbage on " << channel << " was not all counted";
+          << "a round of garbage on " << channel << " was not all counted: sent " << sent << ", counted "
+          << (person.body_heartbeat()
+                  ? person.body_heartbeat()->dropped_malformed + person.body_heartbeat()->dropped_invalid
+                  : -1);
     }
   }
   lcm_publish(sender.lcm(), channels.action_command.c_str(), valid.data(),
