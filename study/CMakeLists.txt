@@ -24,7 +24,8 @@ endif()
 
 add_library(klopfdog_study STATIC
   src/arena.cpp src/judge.cpp src/subject.cpp src/phases.cpp src/study.cpp src/report.cpp src/trace.cpp
-  src/trial_table.cpp src/study_marks.cpp src/experimenter.cpp src/session_log.cpp src/outputs.cpp)
+  src/trial_table.cpp src/study_marks.cpp src/experimenter.cpp src/session_log.cpp src/outputs.cpp
+  src/in_process_study.cpp)
 target_include_directories(klopfdog_study PUBLIC include)
 target_link_libraries(klopfdog_study PUBLIC klopfdog_core klopfdog_hal klopfdog_bridge
                       PRIVATE klopfdog_brain_config)

@@ -16,7 +16,7 @@
 #include "cli.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/sim/camera.hpp"
-#include "klopfdog/study/experimenter.hpp"
+#include "klopfdog/study/in_process_study.hpp"
 #include "klopfdog/study/session_log.hpp"
 #include "klopfdog/study/sim_arena.hpp"
 #include "klopfdog/study/trace.hpp"
@@ -90,68 +90,6 @@ std::string held(const Hands& hands) {
   return text.empty() ? "nothing" : text;
 }
 
-// Study mode in the simulator: the shared experimenter (tools/study_console) with its
-// requests answered at once, in process, by installing the variant of the study sets
-// in the session's brain and log, as a study brain would over LCM.
-class InProcessStudy final : public study::ExperimenterOutput {
- public:
-  InProcessStudy(study::SessionLog& log, int subject)
-      : log_(log),
-        variants_(core::study_variants(
-            core::load_study_sets(std::string(KLOPFDOG_CONFIG_DIR) + "/study-sets.yaml"))),
-        experimenter_(subject, KLOPFDOG_VERSION, *this) {
-    experimenter_.begin(study::Experimenter::Clock::now());
-  }
-
-  bool key(int key) {  // only the capitals: the small letters are the dog's
-    return std::isupper(key) && experimenter_.key(key, study::Experimenter::Clock::now());
-  }
-  void watch(const study::Observation& now) {
-    lcmt_sensor_frame frame{};
-    frame.utime = log_.last_update_utime();
-    frame.action = static_cast<std::int8_t>(now.body_action);
-    experimenter_.on_update(frame);
-  }
-  std::string status() const { return experimenter_.status() + (said_.empty() ? "" : " | " + said_); }
-
-  void select(const lcmt_brain_select& request) override {
-    lcmt_brain_installed answer{};
-    answer.schema_version = lcmt_brain_installed::SCHEMA_VERSION;
-    answer.utime = log_.last_update_utime();
-    answer.request = request.request;
-    answer.set = request.set;
-    answer.phase = request.phase;
-    answer.action = request.action;
-    const auto* variant = find(request);
-    answer.accepted = variant != nullptr;
-    if (variant) {
-      log_.install_brain(variant->brain);
-      answer.config = variant->config_file;
-      answer.us = variant->us;
-    } else {
-      answer.reason = "no such set or behaviour in config/study-sets.yaml";
-    }
-    experimenter_.on_installed(answer);
-  }
-  // SessionLog stamps the mark with the sensor update the experimenter saw last.
-  void mark(std::int64_t, const std::string& note) override { log_.mark(note); }
-  void say(const std::string& line) override { said_ = line; }
-
- private:
-  const core::StudyVariant* find(const lcmt_brain_select& request) const {
-    const bool finding = request.phase == lcmt_brain_select::PHASE_FINDING_US;
-    for (const auto& v : variants_) {
-      if (v.set == request.set && v.finding_us == finding && v.action == request.action) return &v;
-    }
-    return nullptr;
-  }
-
-  study::SessionLog& log_;
-  std::vector<core::StudyVariant> variants_;
-  study::Experimenter experimenter_;
-  std::string said_;
-};
-
 // What a teaching session is made of: the simulated dog with its brain, and the
 // optional LCM log and brain trace wrapped around it (the log innermost, so the
 // trace shows what the logged brain saw).
@@ -177,7 +115,9 @@ class Session {
       traced_ = std::make_unique<study::TracedArena>(*top_, *trace_);
       top_ = traced_.get();
     }
-    if (o.study) experimenter_ = std::make_unique<InProcessStudy>(*log_, o.subject);
+    if (o.study)
+      experimenter_ = std::make_unique<study::InProcessStudy>(
+          *log_, o.subject, std::string(KLOPFDOG_CONFIG_DIR) + "/study-sets.yaml", KLOPFDOG_VERSION);
   }
 
   // Runs at `speed` times real time until 'q' or `seconds` of simulated time.
@@ -218,7 +158,7 @@ class Session {
   std::unique_ptr<study::BrainTrace> trace_;
   std::unique_ptr<study::TracedArena> traced_;
   study::Arena* top_ = &sim_;
-  std::unique_ptr<InProcessStudy> experimenter_;
+  std::unique_ptr<study::InProcessStudy> experimenter_;
   Hands hands_;
   std::string last_key_ = "-";
 };
