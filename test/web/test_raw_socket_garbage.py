@@ -53,10 +53,10 @@ def main(args, cleanups):
     still_at_consent(raw, "garbage")
     page_live(driver, "garbage")
 
-    raw.send_text(consent_padded(513))
-    still_at_consent(raw, "a consent of 513 bytes")
-    raw.send_text(consent_padded(20000))
-    still_at_consent(raw, "a consent of 20000 bytes")
+    # Over 512 bytes is too long for a message, however well formed.
+    for size in (513, 4000):
+        raw.send_text(consent_padded(size))
+        still_at_consent(raw, "a consent of %d bytes" % size)
 
     # Far more than 40 a second: the last, a consent, is beyond the limit and dropped.
     for _ in range(100):

@@ -119,8 +119,11 @@
     event.preventDefault();
     try {
       const answer = await post('/api/invite', { label: $('new-label').value.trim() });
-      $('invite-link').textContent = answer.link;
-      $('invite-link').href = answer.link;
+      // The link as this page was reached: behind a TLS proxy that is https and the
+      // proxy's name, which the server itself does not see.
+      const link = location.origin + '/participant?k=' + encodeURIComponent(answer.invite);
+      $('invite-link').textContent = link;
+      $('invite-link').href = link;
       $('invite-link').hidden = false;
       $('new-label').value = '';
       await refresh();
