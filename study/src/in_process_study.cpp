@@ -7,10 +7,9 @@
 namespace klopfdog::study {
 
 InProcessStudy::InProcessStudy(SessionLog& log, int subject, const std::string& study_sets_path,
-                               std::string version, MarkListener on_mark)
+                               std::string version)
     : log_(log),
       variants_(core::study_variants(core::load_study_sets(study_sets_path))),
-      on_mark_(std::move(on_mark)),
       experimenter_(subject, std::move(version), *this) {
   experimenter_.begin(Experimenter::Clock::now());
 }
@@ -57,10 +56,7 @@ void InProcessStudy::select(const lcmt_brain_select& request) {
 }
 
 // SessionLog stamps the mark with the sensor update the experimenter saw last.
-void InProcessStudy::mark(std::int64_t utime, const std::string& note) {
-  log_.mark(note);
-  if (on_mark_) on_mark_(utime, note);
-}
+void InProcessStudy::mark(std::int64_t, const std::string& note) { log_.mark(note); }
 
 const core::StudyVariant* InProcessStudy::find(const std::string& set, bool finding,
                                                const std::string& action) const {

@@ -16,8 +16,9 @@ namespace {
 // One LCM event log, written at PATH.partial until finish() renames it.
 class LogWriter {
  public:
-  explicit LogWriter(std::string path)
-      : path_(std::move(path)),
+  LogWriter(std::string path, LogMirror* mirror)
+      : mirror_(mirror),
+        path_(std::move(path)),
         partial_(path_ + ".partial"),
         log_(lcm_eventlog_create(partial_.c_str(), "w")) {
     if (!log_) throw std::runtime_error("cannot write the LCM log " + partial_);
@@ -35,6 +36,7 @@ class LogWriter {
     if (!log_ || size < 0) return failed();
     if (buffer_.size() < static_cast<std::size_t>(size)) return failed();  // reserved at the start: see below
     message.encode(buffer_.data(), 0, size);
+    if (mirror_) mirror_->written(channel, buffer_.data(), size);
     lcm_eventlog_event_t event{};
     event.eventnum = next_++;
     event.timestamp = message.utime;
@@ -63,6 +65,7 @@ class LogWriter {
     ++failures_;
     return false;
   }
+  LogMirror* mirror_;
   std::string path_, partial_;
   lcm_eventlog_t* log_;
   std::vector<unsigned char> buffer_ = std::vector<unsigned char>(64 * 1024);  // the largest message fits
@@ -85,7 +88,8 @@ std::int8_t kind_of(TrainerAct::Kind kind) {
 }  // namespace
 
 struct SessionLog::Parts final : ChannelRecorder {
-  Parts(const std::string& path, const std::string& dog) : channels(dog), log(path) {
+  Parts(const std::string& path, const std::string& dog, LogMirror* mirror)
+      : channels(dog), log(path, mirror) {
     bridge::prepare(trainer);
   }
   void sensor_update(const lcmt_sensor_frame& m) noexcept override { log.write(channels.sensor_frame, m); }
@@ -103,8 +107,8 @@ struct SessionLog::Parts final : ChannelRecorder {
 };
 
 SessionLog::SessionLog(const std::string& path, Arena& arena, const std::string& dog,
-                       const std::string& about)
-    : ArenaWrapper(arena), parts_(std::make_unique<Parts>(path, dog)) {
+                       const std::string& about, LogMirror* mirror)
+    : ArenaWrapper(arena), parts_(std::make_unique<Parts>(path, dog, mirror)) {
   if (!inner_.record(parts_.get()))
     throw std::invalid_argument("this arena's messages cannot be recorded here");
   if (!about.empty()) mark(about);

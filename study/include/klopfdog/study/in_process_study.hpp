@@ -4,7 +4,6 @@
 // them over LCM. `klopfdog teach --study` and `klopfdog web` run their studies on it.
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,12 +15,8 @@ namespace klopfdog::study {
 
 class InProcessStudy final : public ExperimenterOutput {
  public:
-  // Hears every mark as it goes into the log (e.g. to publish it live on LCM).
-  using MarkListener = std::function<void(std::int64_t utime, const std::string& note)>;
-
   // Reads the study sets (throws with the file's reason) and installs the natural set.
-  InProcessStudy(SessionLog& log, int subject, const std::string& study_sets_path, std::string version,
-                 MarkListener on_mark = {});
+  InProcessStudy(SessionLog& log, int subject, const std::string& study_sets_path, std::string version);
 
   // The experimenter's keys (experimenter.hpp); only capitals: the small letters are the dog's.
   bool key(int key);
@@ -43,7 +38,6 @@ class InProcessStudy final : public ExperimenterOutput {
 
   SessionLog& log_;
   std::vector<core::StudyVariant> variants_;
-  MarkListener on_mark_;
   Experimenter experimenter_;
   std::string said_;
 };

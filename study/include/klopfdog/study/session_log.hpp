@@ -17,14 +17,23 @@
 
 namespace klopfdog::study {
 
+// Hears every event as it is written to the log, in the log's own bytes: `klopfdog web`
+// publishes them on LCM, so the live channels carry exactly what the log holds.
+class LogMirror {
+ public:
+  virtual ~LogMirror() = default;
+  virtual void written(const std::string& channel, const unsigned char* data, int size) noexcept = 0;
+};
+
 class SessionLog final : public ArenaWrapper {
  public:
   // Opens the log (throws std::runtime_error) and records everything `arena` does
   // (throws std::invalid_argument when the arena cannot be recorded). A non-empty
   // `about` (for a study's trial: its subject, set order, configuration, version and
   // seeds as key=value;...) is written first, on STUDY_TRIAL as the note of an
-  // lcmt_trainer_command; the body never listens there.
-  SessionLog(const std::string& path, Arena& arena, const std::string& dog, const std::string& about = "");
+  // lcmt_trainer_command; the body never listens there. A `mirror` hears every event.
+  SessionLog(const std::string& path, Arena& arena, const std::string& dog, const std::string& about = "",
+             LogMirror* mirror = nullptr);
   ~SessionLog() override;
 
   void act(const TrainerAct& act) override;

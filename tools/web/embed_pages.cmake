@@ -1,0 +1,18 @@
+# Writes OUT, a C++ source holding every file of PAGES_DIR (the web pages) as bytes,
+# so that `klopfdog web` serves exactly this set and reads nothing from disk.
+file(GLOB pages RELATIVE ${PAGES_DIR} ${PAGES_DIR}/*)
+list(SORT pages)
+set(arrays "")
+set(table "")
+set(n 0)
+foreach(page IN LISTS pages)
+  file(READ ${PAGES_DIR}/${page} hex HEX)
+  string(LENGTH "${hex}" hex_length)
+  math(EXPR size "${hex_length} / 2")
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+  string(APPEND arrays "const unsigned char page${n}[] = {${bytes} 0};\n")
+  string(APPEND table "    {\"${page}\", {reinterpret_cast<const char*>(page${n}), ${size}}},\n")
+  math(EXPR n "${n} + 1")
+endforeach()
+file(WRITE ${OUT}.tmp "// Generated from tools/web/pages by embed_pages.cmake: do not edit.\n#include \"pages.hpp\"\n\nnamespace klopfdog::web {\nnamespace {\n${arrays}}  // namespace\n\nconst std::vector<PageFile>& page_files() {\n  static const std::vector<PageFile> files{\n${table}  };\n  return files;\n}\n\n}  // namespace klopfdog::web\n")
+file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)
