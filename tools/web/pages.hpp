@@ -2,6 +2,7 @@
 // program (embed_pages.cmake), so that it serves exactly that set, offline.
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +17,8 @@ const std::vector<PageFile>& page_files();
 
 // The page called `name`, or nullptr when the set has none of that name.
 const PageFile* find_page(std::string_view name);
+// The Content-Security-Policy's sources for the pages' inline scripts: " 'sha256-…'" each.
+const std::string& inline_script_sources();
 // The Content-Type for a page of that name (by its extension).
 std::string_view content_type(std::string_view name);
 
