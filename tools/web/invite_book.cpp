@@ -72,7 +72,8 @@ InviteBook::InviteBook(std::string dir) : dir_(std::move(dir)) {
   const fs::path book = fs::path(dir_) / "invites.json";
   if (!fs::exists(book)) return;
   try {
-    for (const auto& entry : nlohmann::json::parse(read_file(book)).at("invites")) {
+    const auto parsed = nlohmann::json::parse(read_file(book));  // held: a temporary's member would dangle
+    for (const auto& entry : parsed.at("invites")) {
       Invite invite{entry.at("token").get<std::string>(), entry.at("label").get<std::string>(),
                     entry.at("participant").get<int>(), entry.at("state").get<std::string>()};
       if (!valid_token(invite.token)) throw std::runtime_error("an invite's token is not a token");
