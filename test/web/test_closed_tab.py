@@ -16,9 +16,9 @@ def main(args, cleanups):
     driver.switch_to.new_window("window")
     person = webtest.Participant(server, driver, invite, link, cleanups)
     person.consent()
-    check(person.click("begin")["step"] == "finding", "not a finding trial: %r" % brief(person.state()))
+    check(person.start_trial()["step"] == "finding", "not a finding trial: %r" % brief(person.state()))
     person.click("give_up")
-    state = person.click("begin")
+    state = person.start_trial()
     check(state["step"] == "finding", "not a finding trial: %r" % brief(state))
     trial = state["trial"]
     # The chin is no finding trial's US, so holding it cannot end the trial by itself.

@@ -13,7 +13,7 @@ from webtest import Failure, brief, check
 
 def find_one_us(person, table):
     """The first finding trial: begin, then the US of its wanted action, held until it is found."""
-    state = person.click("begin")
+    state = person.start_trial()
     check(state["step"] == "finding", "begin did not start a finding trial: %r" % brief(state))
     chosen = webtest.set_of(state, "finding_us", table)
     goal = webtest.goal_of(state, table[chosen]["finding_us"][1])
@@ -34,7 +34,13 @@ def find_one_us(person, table):
                         s["step"] != "finding")
     print("found:", brief(found), flush=True)
     if us == "ball":
-        person.toggle_ball()
+        # The trial's end takes the ball away (a drag's last move may bring it back): once the
+        # page shows what the server says, a shown ball is hidden on the page.
+        shown = webtest.wait_for("the page to show the ball as the server has it", lambda: [
+            person.driver.find_element("id", "ball").is_displayed()] == [person.state()["held"]["ball"]] and
+            [person.state()["held"]["ball"]])[0]
+        if shown:
+            person.toggle_ball()
         person.wait("the ball hidden", lambda s: not s["held"]["ball"])
     else:
         person.let_go()
@@ -49,9 +55,19 @@ def pair(person, button, us):
     time.sleep(2.0)
 
 
+def move_off(person, doing):
+    """A sitting dog stays sitting until it does something else: the ball (forward or backward in
+    either set) gets it going, then the ball is hidden again."""
+    person.toggle_ball()
+    person.wait("the dog to stop doing %s for the ball" % doing, lambda s: s["action"] != doing)
+    person.toggle_ball()
+    person.wait("the ball hidden", lambda s: not s["held"]["ball"])
+
+
 def button_alone_works(person, button, wanted):
     """Presses the button alone (the dog first doing something else) and sees whether it acts."""
-    person.wait("the dog to stop doing %s before the probe" % wanted, lambda s: s["action"] != wanted)
+    if person.state()["action"] == wanted:
+        move_off(person, wanted)
     person.hold(button)
     try:
         person.wait("the dog to %s on %s alone" % (wanted, button), lambda s: s["action"] == wanted, timeout=4)
@@ -64,7 +80,7 @@ def button_alone_works(person, button, wanted):
 
 
 def train_one_button(person, table, out):
-    state = person.click("begin")
+    state = person.start_trial()
     check(state["step"] == "training", "begin did not start a training trial: %r" % brief(state))
     chosen = webtest.set_of(state, "training", table)
     us_of = table[chosen]["training"][2]
@@ -73,8 +89,8 @@ def train_one_button(person, table, out):
     check(us in webtest.KEYS, "the %s set's sit has US %s, not a touch" % (chosen, us))
     button = "back_middle"  # the instructions' button for sit
     print("training: set %s, %s paired with %s (%s)" % (chosen, button, us, wanted), flush=True)
-    webtest.live_view(person.driver, out, "camera")
-    webtest.live_view(person.driver, out, "outside")
+    webtest.live_view(person.driver, out, "camera", name="participant_camera")
+    webtest.live_view(person.driver, out, "outside", name="participant_outside")
     webtest.screenshot(person.driver, out, "participant", 200)
     for rounds in range(1, 5):
         for _ in range(3):
@@ -90,7 +106,7 @@ def watch_page(server, driver, invite, out):
     here = driver.current_window_handle
     driver.switch_to.new_window("window")
     driver.get(server.url("/watch", k=server.exp_token, session=invite))
-    webtest.live_view(driver, out, "outside", least_colours=64)
+    webtest.live_view(driver, out, "outside", name="watch_outside")
     webtest.wait_for("the plots to be drawn", lambda: driver.execute_script(
         "const c = document.getElementById('plot-activity');"
         "const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;"
@@ -136,7 +152,7 @@ def main(args, cleanups):
     person.consent()
     found = find_one_us(person, table)
     for _ in range(5):
-        check(person.click("begin")["step"] == "finding", "not a finding trial: %r" % brief(person.state()))
+        check(person.start_trial()["step"] == "finding", "not a finding trial: %r" % brief(person.state()))
         person.click("give_up")
     train_one_button(person, table, args.out)
     watch_page(server, driver, invite, args.out)

@@ -1,7 +1,8 @@
-"""A participant's socket written by hand (no browser on it) sends garbage, messages of the
-wrong shape, oversized ones and far too many: the server drops each (none of them acts), the
-socket and the session stay live (state messages keep coming, a later good message works), and
-the experimenter's watch page of that session, in a browser, keeps showing it."""
+"""A participant's socket written by hand sends garbage, messages of the wrong shape, oversized
+ones and far too many: the server drops each (none of them acts), the socket and the session
+stay live (state messages keep coming, a later good message works), and the experimenter's
+watch socket of that session keeps getting its state and pictures. No browser: this one also
+runs against the sanitized server."""
 
 import json
 import time
@@ -29,11 +30,12 @@ def still_at_consent(raw, what):
     check(raw.state()["step"] == "consent", "%s moved the session on: %r" % (what, webtest.brief(raw.state())))
 
 
-def page_live(driver, what):
-    """The watch page's clock moves on."""
-    clock = driver.find_element("id", "time").text
-    webtest.wait_for("the watch page's clock to move on after %s" % what,
-                     lambda: driver.find_element("id", "time").text != clock)
+def watch_live(watcher, what):
+    """The watch socket gets states and pictures of both views still."""
+    frames = dict(watcher.frames)
+    watcher.wait_more_states(5, "on the watch socket after " + what)
+    webtest.wait_for("pictures of both views on the watch socket after " + what,
+                     lambda: all(watcher.frames[kind] > frames[kind] for kind in (1, 2)))
 
 
 def main(args, cleanups):
@@ -43,15 +45,14 @@ def main(args, cleanups):
     check(raw.status == 101, "the participant's socket was refused: %d" % raw.status)
     cleanups.append(raw.close)
     raw.wait_state("the consent step", lambda s: s["step"] == "consent")
-    driver = webtest.open_browser(cleanups)
-    driver.get(server.url("/watch", k=server.exp_token, session=invite))
-    webtest.wait_for("the watch page's clock", lambda: driver.find_element("id", "time").text)
+    watcher = webtest.watch(server, invite)
+    cleanups.append(watcher.close)
 
     for text in GARBAGE:
         raw.send_text(text)
     raw.send_frame(2, b"\x01\xff\xd8 not a message")
     still_at_consent(raw, "garbage")
-    page_live(driver, "garbage")
+    watch_live(watcher, "garbage")
 
     # Over 512 bytes is too long for a message, however well formed.
     for size in (513, 4000):
@@ -63,21 +64,24 @@ def main(args, cleanups):
         raw.send({"t": "ball", "on": False})
     raw.send({"t": "consent"})
     still_at_consent(raw, "a consent after 100 messages at once")
-    page_live(driver, "a flood")
+    watch_live(watcher, "a flood")
 
-    # A megabyte in one message may cost the socket, never the session.
-    seen = raw.state_count()
+    # A megabyte in one message may cost the socket, never the session. A press sent after it
+    # shows which: held, the socket lived; or the socket closes.
     try:
         raw.send_text(consent_padded(1 << 20))
+        raw.send({"t": "press", "s": "head"})
     except OSError as error:
         print("sending a megabyte:", error, flush=True)
-    webtest.wait_for("5 more states or the socket closed after a megabyte",
-                     lambda: raw.closed or raw.state_count() >= seen + 5)
+    webtest.wait_for("the socket closed, or the press after a megabyte held",
+                     lambda: raw.closed or raw.state()["held"]["head"])
     if raw.closed:
         print("the server closed the socket after a megabyte; rejoining", flush=True)
         raw = webtest.RawSocket(server.base, "/ws/participant?k=" + invite)
         check(raw.status == 101, "rejoining after a megabyte was refused: %d" % raw.status)
         cleanups.append(raw.close)
+    else:
+        raw.send({"t": "release", "s": "head"})
     still_at_consent(raw, "a consent of a megabyte")
 
     # The session still answers a good message once the flood is well over a second old.
@@ -85,11 +89,8 @@ def main(args, cleanups):
     raw.send({"t": "consent"})
     state = raw.wait_state("the step after a good consent", lambda s: s["step"] != "consent")
     print("after a good consent:", webtest.brief(state), flush=True)
-    page_live(driver, "the good consent")
-    webtest.wait_for("the watch page to show the step", lambda: driver.find_element("id", "step").text
-                     .startswith(state["step"]))
-    webtest.screenshot(driver, args.out, "watch_during_garbage", 100)
-
+    watch_live(watcher, "the good consent")
+    watcher.wait_state("the watch socket to show the step", lambda s: s["step"] == state["step"])
 
 if __name__ == "__main__":
     webtest.run(main)

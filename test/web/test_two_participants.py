@@ -40,7 +40,7 @@ def main(args, cleanups):
     second = webtest.Participant(server, driver, second_invite, second_link, cleanups)
     for person in (first, second):
         person.consent()
-        check(person.click("begin")["step"] == "finding", "not a finding trial: %r" % brief(person.state()))
+        check(person.start_trial()["step"] == "finding", "not a finding trial: %r" % brief(person.state()))
     check(first.state()["dog"] != second.state()["dog"], "both sessions drive the dog %s" % first.state()["dog"])
     press_in_one(first, second, "head")
     press_in_one(second, first, "chin")

@@ -69,10 +69,10 @@ def binary(name):
 class Server:
     """klopfdog-web on port 0; its two start lines give the base URL and the experimenter's link."""
 
-    def __init__(self, out, lcm_port, extra=()):
+    def __init__(self, out, lcm_port, extra=(), log_name="server.log"):
         self.out = os.path.join(out, "server")
         os.makedirs(self.out, exist_ok=True)
-        self.log_path = os.path.join(out, "server.log")
+        self.log_path = os.path.join(out, log_name)
         command = [binary("klopfdog-web"), "--port", "0", "--out", self.out,
                    "--lcm-url", "udpm://239.255.76.67:%d?ttl=0" % lcm_port] + list(extra)
         print("starting:", " ".join(command), flush=True)
@@ -403,13 +403,13 @@ def screenshot(driver, out, name, least_colours):
     return path
 
 
-def live_view(driver, out, element_id, least_colours=64):
-    """A live view shown (a decoded JPEG) and not uniform, saved as OUT/ID.png."""
+def live_view(driver, out, element_id, least_colours=64, name=None):
+    """A live view shown (a decoded JPEG) and not uniform, saved as OUT/NAME.png (NAME: the id)."""
     view = element(driver, element_id)
     wait_for("#%s to show a decoded frame" % element_id,
              lambda: driver.execute_script("const i = arguments[0]; return i.complete && i.naturalWidth > 0;", view))
     png = view.screenshot_as_png
-    path = os.path.join(out, element_id + ".png")
+    path = os.path.join(out, (name or element_id) + ".png")
     with open(path, "wb") as f:
         f.write(png)
     colours = distinct_colours(png)
@@ -442,8 +442,8 @@ def run(main):
     sys.exit(status)
 
 
-def start(args, cleanups, extra=()):
-    server = Server(args.out, args.lcm_port, extra)
+def start(args, cleanups, extra=(), log_name="server.log"):
+    server = Server(args.out, args.lcm_port, extra, log_name)
     cleanups.append(server.stop)
     return server
 
@@ -572,6 +572,14 @@ class Participant:
         before = progress(self.wait("the button %s offered" % name, lambda s: name in s.get("buttons", [])))
         clickable(self.driver, name).click()
         return self.wait("the state to move on after %s (was %r)" % (name, before), lambda s: progress(s) != before)
+
+    def start_trial(self):
+        """Begin, as often as it takes (leaving the instructions is the first), until a trial runs."""
+        for _ in range(3):
+            state = self.click("begin")
+            if "give_up" in state["buttons"]:
+                return state
+        raise Failure("Begin never started a trial: %r" % brief(self.state()))
 
     def part(self, name):
         return element(self.driver, "touch-" + name)

@@ -167,7 +167,8 @@ const KD = (() => {
   // The readout both pages show from a state message.
   function showState(state, parts) {
     showHeld(parts, state.held);
-    const counter = state.trials ? ' — trial ' + state.trial + ' of ' + state.trials : '';
+    const inTrials = ['finding', 'training', 'task'].includes(state.step) && state.trials;
+    const counter = inTrials ? ' — trial ' + state.trial + ' of ' + state.trials : '';
     text('step', (state.step || '') + counter);
     text('action', (state.action || '?') + ' (' + (state.posture || '?') + ')');
     text('held', heldText(state.held));
