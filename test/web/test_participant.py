@@ -49,10 +49,11 @@ def find_one_us(person, table):
 
 
 def pair(person, button, us):
-    """The button, ~0.2 s later the US (its key), both held ~1 s, then both let go."""
+    """The button, ~0.2 s later the US (its key), both held ~1 s, then both let go, and a second
+    before the next."""
     person.actions().click_and_hold(person.part(button)).pause(0.2).key_down(webtest.KEYS[us]).pause(1.0) \
         .key_up(webtest.KEYS[us]).release().perform()
-    time.sleep(2.0)
+    time.sleep(1.0)
 
 
 def move_off(person, doing):
