@@ -121,7 +121,7 @@ const KD = (() => {
   ];
   const kLabelAt = {
     back_rear: [132, 76], back_middle: [190, 72], back_front: [248, 76],
-    head: [318, 30], chin: [334, 143], chest: [292, 200],
+    head: [374, 46], chin: [334, 143], chest: [292, 200],
   };
 
   function drawBody(svg) {

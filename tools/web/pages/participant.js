@@ -75,9 +75,13 @@
       const key = event.key.toLowerCase();
       if (kKeys[key]) letGo(kKeys[key], 'key' + key);
     });
-    // A key let go of in another window never sends its keyup here.
-    window.addEventListener('blur', () => {
+    // A key let go of in another window or tab never sends its keyup here.
+    const letGoOfKeys = () => {
       for (const [key, part] of Object.entries(kKeys)) letGo(part, 'key' + key);
+    };
+    window.addEventListener('blur', letGoOfKeys);
+    document.addEventListener('visibilitychange', () => {
+      if (document.hidden) letGoOfKeys();
     });
   }
 
