@@ -251,7 +251,10 @@ class RawSocket:
                 if opcode == 9:
                     self.send_frame(10, payload)
                 elif opcode == 1:
-                    self._text(json.loads(payload))
+                    try:
+                        self._text(json.loads(payload))
+                    except ValueError:
+                        self.errors.append("not JSON from the server: %r" % payload[:100])
                 elif opcode == 2 and payload:
                     with self.lock:
                         self.frames[payload[0]] = self.frames.get(payload[0], 0) + 1
