@@ -18,7 +18,7 @@ find_package(Java 11 COMPONENTS Development)
 set(KLOPFDOG_LCM_TYPES
   lcmt_sensor_sample lcmt_sensor_frame lcmt_action_command lcmt_action_event
   lcmt_stimulus_event lcmt_brain_state lcmt_trainer_command lcmt_heartbeat lcmt_link_health
-  lcmt_brain_select lcmt_brain_installed)
+  lcmt_brain_select lcmt_brain_installed lcmt_camera_image)
 set(lcm_sources "")
 set(cpp_outputs "")
 set(java_outputs "")

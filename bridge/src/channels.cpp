@@ -21,7 +21,8 @@ Channels::Channels(std::string_view dog) {
   if (dog.empty()) return;
   std::string* const names[] = {&sensor_frame, &action_command,  &action_event,    &stimulus_event,
                                 &brain_state,  &trainer_command, &brain_heartbeat, &body_heartbeat,
-                                &link_health,  &brain_select,    &brain_installed, &study_trial};
+                                &link_health,  &brain_select,    &brain_installed, &study_trial,
+                                &camera_image};
   // Every channel is in the list: a new one cannot be left without its prefix.
   static_assert(sizeof names / sizeof names[0] * sizeof(std::string) == sizeof(Channels));
   const std::string prefix = std::string(dog) + "/";

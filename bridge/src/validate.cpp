@@ -317,6 +317,25 @@ void prepare(lcmt_brain_installed& m) {
 
 void prepare(lcmt_sensor_sample& m) { m = lcmt_sensor_sample{}; }
 
+const char* validate(const lcmt_camera_image& m) noexcept {
+  if (m.schema_version != lcmt_camera_image::SCHEMA_VERSION) return "unknown schema_version";
+  if (m.utime < 0) return "negative utime";
+  if (m.width < 1 || m.width > 640 || m.height < 1 || m.height > 480) return "size not within 640 x 480";
+  if (m.format != "jpeg") return "format is not jpeg";
+  if (m.size < 4 || m.size > kCameraImageMaxBytes) return "size not in 4..60000 bytes";
+  // A JPEG file starts with its SOI marker, FF D8.
+  if (static_cast<std::uint8_t>(m.data[0]) != 0xFF || static_cast<std::uint8_t>(m.data[1]) != 0xD8)
+    return "data is not a JPEG";
+  return nullptr;
+}
+
+void prepare(lcmt_camera_image& m) {
+  m = lcmt_camera_image{};
+  m.schema_version = lcmt_camera_image::SCHEMA_VERSION;
+  m.format.reserve(kNameCapacity);
+  m.data.reserve(kCameraImageMaxBytes);
+}
+
 void prepare(lcmt_link_health& m) {
   m = lcmt_link_health{};
   m.schema_version = lcmt_link_health::SCHEMA_VERSION;

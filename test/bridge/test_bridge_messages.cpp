@@ -286,6 +286,18 @@ void expect_walk_covers(const Message& message) {
   EXPECT_EQ(walked, bytes.size()) << Message::getTypeName() << ": wire_check.hpp's walk is not the schema's";
 }
 
+// A camera picture as a web session publishes it: a (tiny) JPEG's bytes.
+lcmt_camera_image camera_image() {
+  lcmt_camera_image picture;
+  bridge::prepare(picture);
+  picture.width = 208;
+  picture.height = 160;
+  picture.format = "jpeg";
+  picture.data = {0xFF, 0xD8, 0x00, 0x11, 0xFF, 0xD9};
+  picture.size = static_cast<std::int32_t>(picture.data.size());
+  return picture;
+}
+
 TEST(BridgeMessages, TheLengthWalkMatchesEveryType) {
   lcmt_sensor_sample sample;
   bridge::prepare(sample);
@@ -323,6 +335,24 @@ TEST(BridgeMessages, TheLengthWalkMatchesEveryType) {
   installed.set = "natural";
   installed.us = "head+chin";
   expect_walk_covers(installed);
+  expect_walk_covers(camera_image());
+}
+
+TEST(BridgeMessages, ACameraPictureIsAJpegOfBoundedSize) {
+  auto picture = camera_image();
+  EXPECT_EQ(verdict<lcmt_camera_image>(encoded(picture)), bridge::Verdict::kAccepted);
+  picture.data[0] = 0x89;  // a PNG's first byte: not a JPEG
+  EXPECT_EQ(verdict<lcmt_camera_image>(encoded(picture)), bridge::Verdict::kInvalid);
+  picture = camera_image();
+  picture.format = "png";
+  EXPECT_EQ(verdict<lcmt_camera_image>(encoded(picture)), bridge::Verdict::kInvalid);
+  picture = camera_image();
+  picture.width = 0;
+  EXPECT_EQ(verdict<lcmt_camera_image>(encoded(picture)), bridge::Verdict::kInvalid);
+  picture = camera_image();
+  picture.data.resize(bridge::kCameraImageMaxBytes + 1, 0);  // past the capacity: refused before decoding
+  picture.size = static_cast<std::int32_t>(picture.data.size());
+  EXPECT_NE(verdict<lcmt_camera_image>(encoded(picture)), bridge::Verdict::kAccepted);
 }
 
 TEST(BridgeMessages, SampleAndLinkHealthValidate) {

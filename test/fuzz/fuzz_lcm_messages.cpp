@@ -80,7 +80,7 @@ constexpr Type kTypes[] = {
     type<lcmt_sensor_sample>(),   type<lcmt_sensor_frame>(),    type<lcmt_action_command>(),
     type<lcmt_action_event>(),    type<lcmt_stimulus_event>(),  type<lcmt_brain_state>(),
     type<lcmt_trainer_command>(), type<lcmt_heartbeat>(),       type<lcmt_link_health>(),
-    type<lcmt_brain_select>(),    type<lcmt_brain_installed>(),
+    type<lcmt_brain_select>(),    type<lcmt_brain_installed>(), type<lcmt_camera_image>(),
 };
 constexpr std::size_t kTypeCount = sizeof kTypes / sizeof kTypes[0];
 

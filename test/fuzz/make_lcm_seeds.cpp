@@ -97,11 +97,17 @@ bool write_all(const std::string& dir) {
   installed.set = "natural";
   installed.config = "natural-training.yaml";
   installed.us = "ball+chin+chest";
+  auto camera = prepared<lcmt_camera_image>();
+  camera.width = 208;
+  camera.height = 160;
+  camera.format = "jpeg";
+  camera.data = {0xFF, 0xD8, 0xFF, 0xD9};  // a JPEG's start and end markers
+  camera.size = static_cast<std::int32_t>(camera.data.size());
   // The type bytes follow kTypes in fuzz_lcm_messages.cpp; bit 7 rewrites the fingerprint.
   return write_seed(dir, 0x80, sample()) && write_seed(dir, 1, frame) && write_seed(dir, 2, command) &&
          write_seed(dir, 3, event) && write_seed(dir, 4, stimulus) && write_seed(dir, 5, brain_state()) &&
          write_seed(dir, 6, trainer) && write_seed(dir, 7, heartbeat) && write_seed(dir, 8, link) &&
-         write_seed(dir, 9, select) && write_seed(dir, 10, installed);
+         write_seed(dir, 9, select) && write_seed(dir, 10, installed) && write_seed(dir, 11, camera);
 }
 
 }  // namespace

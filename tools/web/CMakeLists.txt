@@ -14,7 +14,7 @@ add_custom_command(
   DEPENDS ${KLOPFDOG_WEB_PAGES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_pages.cmake
   COMMENT "Building the web pages into klopfdog web")
 
-klopfdog_command(web main.cpp web_server.cpp participant_session.cpp invite_book.cpp tar_writer.cpp pages.cpp
+klopfdog_command(web main.cpp web_server.cpp participant_session.cpp dog_watch.cpp invite_book.cpp tar_writer.cpp pages.cpp
                  ${KLOPFDOG_WEB_PAGES_CPP})
 target_include_directories(klopfdog-web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(klopfdog-web PRIVATE klopfdog_study_sim klopfdog_brain_config klopfdog_cli Boost::headers

@@ -8,7 +8,10 @@
 #include <optional>
 #include <random>
 
+#include "klopfdog/bridge/channels.hpp"
+#include "klopfdog/bridge/publisher.hpp"
 #include "klopfdog/bridge/transport.hpp"
+#include "klopfdog/bridge/validate.hpp"
 #include "klopfdog/core/config_file.hpp"
 #include "klopfdog/sim/camera.hpp"
 #include "klopfdog/sim/views.hpp"
@@ -26,6 +29,7 @@ constexpr auto kRejoinWindow = std::chrono::minutes(1);
 constexpr std::size_t kInboxLimit = 64;
 constexpr int kUpdatesPerFrame = 2;  // 64 ms: about 15 pictures a second
 constexpr double kBallHeightM = 0.13;
+constexpr int kFramesPerCameraMessage = 3;  // CAMERA_IMAGE at about 5 a second: watchers need no more
 
 enum class Step { kConsent, kInstructions, kFinding, kTraining, kTask, kDone };
 
@@ -67,18 +71,37 @@ std::vector<Trial> training_order(int participant) {
   return {{"unnatural", ""}, {"natural", ""}};
 }
 
-// Publishes every event of the session's log on LCM, the log's own bytes.
+// Publishes every event of the session's log on LCM, the log's own bytes, and the
+// camera's pictures for watchers (those stay out of the log: they are not the study's).
 class LcmMirror final : public study::LogMirror {
  public:
-  explicit LcmMirror(const std::string& url) {
-    if (!url.empty()) transport_ = std::make_unique<bridge::LcmTransport>(url);
+  LcmMirror(const std::string& url, const std::string& dog) : channels_(dog) {
+    if (url.empty()) return;
+    transport_ = std::make_unique<bridge::LcmTransport>(url);
+    publisher_ = std::make_unique<bridge::Publisher>(*transport_);
+    bridge::prepare(picture_);
+    picture_.format = "jpeg";
   }
   void written(const std::string& channel, const unsigned char* data, int size) noexcept override {
     if (transport_ && size >= 0) transport_->publish(channel, data, static_cast<std::size_t>(size));
   }
+  void camera(std::int64_t utime, const cv::Size& size, const std::vector<unsigned char>& jpeg) {
+    if (!publisher_ || jpeg.size() < 4 ||
+        jpeg.size() > static_cast<std::size_t>(bridge::kCameraImageMaxBytes))
+      return;
+    picture_.utime = utime;
+    picture_.width = static_cast<std::int16_t>(size.width);
+    picture_.height = static_cast<std::int16_t>(size.height);
+    picture_.data.assign(jpeg.begin(), jpeg.end());
+    picture_.size = static_cast<std::int32_t>(jpeg.size());
+    publisher_->publish(channels_.camera_image, picture_);
+  }
 
  private:
+  bridge::Channels channels_;
   std::unique_ptr<bridge::LcmTransport> transport_;
+  std::unique_ptr<bridge::Publisher> publisher_;
+  lcmt_camera_image picture_;
 };
 
 std::vector<unsigned char> jpeg(const cv::Mat& image) {
@@ -94,7 +117,7 @@ struct ParticipantSession::Study {
       : sim(study::SimArenaConfig{
             core::load_brain_config(std::string(KLOPFDOG_CONFIG_DIR) + "/natural-training.yaml"),
             static_cast<std::uint64_t>(setup.participant + 1), true}),
-        mirror(setup.lcm_url),
+        mirror(setup.lcm_url, setup.dog),
         log(setup.log_path, sim, setup.dog, about(setup), &mirror),
         experimenter(log, setup.participant, setup.study_sets_path, KLOPFDOG_VERSION),
         outside(cv::Size{320, 240}),
@@ -134,6 +157,7 @@ struct ParticipantSession::Study {
   std::array<bool, hal::kTouchSensorCount> touched{};
   bool chest = false, ball = false;
   bool finished = false;
+  long long frames = 0;
 };
 
 void ParticipantSession::Study::apply(const Command& c) {
@@ -338,7 +362,10 @@ std::string ParticipantSession::Study::state_json() {
 std::shared_ptr<LiveFrame> ParticipantSession::Study::frame() {
   auto f = std::make_shared<LiveFrame>();
   f->state_json = state_json();
-  f->camera_jpeg = jpeg(sim.body().camera_image());
+  const cv::Mat& camera = sim.body().camera_image();
+  f->camera_jpeg = jpeg(camera);
+  if (++frames % kFramesPerCameraMessage == 0)
+    mirror.camera(sim.observation().utime, camera.size(), f->camera_jpeg);
   f->outside_jpeg = jpeg(outside.render(sim::third_person_scene(sim.body())));
   return f;
 }

@@ -18,6 +18,8 @@
 #include <sstream>
 #include <thread>
 
+#include "dog_watch.hpp"
+#include "klopfdog/bridge/channels.hpp"
 #include "pages.hpp"
 #include "participant_session.hpp"
 #include "tar_writer.hpp"
@@ -137,6 +139,12 @@ struct LiveSession {
   std::string dog;
 };
 
+// A dog on the LCM channels and the pages watching it; heard while anyone watches.
+struct DogWatching {
+  std::unique_ptr<DogWatch> watch;
+  std::vector<std::weak_ptr<Socket>> watchers;
+};
+
 struct WebServer::State : std::enable_shared_from_this<WebServer::State> {
   State(const ServerOptions& o, InviteBook& i) : options(o), invites(i), acceptor(io) {}
 
@@ -147,6 +155,8 @@ struct WebServer::State : std::enable_shared_from_this<WebServer::State> {
   void open_socket(Request&& req, tcp::socket&& socket, const Target& t);
   void start_session(const Invite& invite);
   void deliver(const std::string& invite, const std::shared_ptr<const LiveFrame>& frame);
+  void watch_dog(Request&& req, tcp::socket&& socket, const std::string& dog);
+  void deliver_dog(const std::string& dog, const std::shared_ptr<const LiveFrame>& frame);
   int running_sessions() const;
   nlohmann::json sessions_json() const;
   void end_session(const std::string& invite, const std::string& state);
@@ -157,6 +167,7 @@ struct WebServer::State : std::enable_shared_from_this<WebServer::State> {
   net::io_context io;
   tcp::acceptor acceptor;
   std::map<std::string, LiveSession> sessions;  // by invite token
+  std::map<std::string, DogWatching> dogs;      // by dog name
   long dropped_messages = 0;
 };
 
@@ -398,6 +409,8 @@ void WebServer::State::open_socket(Request&& req, tcp::socket&& socket, const Ta
   const auto token = t.get("k");
   const bool participant = t.path == "/ws/participant";
   const bool watch = t.path == "/ws/watch";
+  if (watch && !t.get("dog").empty() && same_origin(req) && invites.is_experimenter(token))
+    return watch_dog(std::move(req), std::move(socket), t.get("dog"));
   const Invite* invite = participant ? invites.find(token) : invites.find(t.get("session"));
   const bool allowed = same_origin(req) && invite && invite->state != "revoked" &&
                        (participant || (watch && invites.is_experimenter(token)));
@@ -461,6 +474,43 @@ void WebServer::State::deliver(const std::string& invite, const std::shared_ptr<
   const auto status = live.session->status();
   if (status.finished && invites.find(invite)->state == "running")
     invites.set_state(invite, status.step == "done" ? "finished" : "ended");
+}
+
+// A watcher of a dog on the channels: the first one starts hearing it.
+void WebServer::State::watch_dog(Request&& req, tcp::socket&& socket, const std::string& dog) {
+  if (options.lcm_url.empty() || !bridge::valid_dog_name(dog))
+    return send_response(std::move(socket), text_page(req, http::status::bad_request, "Refused",
+                                                      "No such dog name, or this server hears no LCM."));
+  auto& watching = dogs[dog];
+  if (!watching.watch) {
+    std::weak_ptr<State> weak = shared_from_this();
+    try {
+      watching.watch =
+          std::make_unique<DogWatch>(options.lcm_url, dog, [weak, dog](std::shared_ptr<const LiveFrame> f) {
+            if (auto self = weak.lock()) net::post(self->io, [self, dog, f] { self->deliver_dog(dog, f); });
+          });
+    } catch (const std::exception& e) {
+      dogs.erase(dog);
+      return send_response(std::move(socket), text_page(req, http::status::internal_server_error, "Sorry",
+                                                        "LCM could not start."));
+    }
+  }
+  auto ws = std::make_shared<Socket>(std::move(socket), shared_from_this(), "", false);
+  watching.watchers.push_back(ws);
+  ws->accept(std::move(req));
+}
+
+// Sends a watched dog's picture on, and stops hearing a dog nobody watches any more.
+void WebServer::State::deliver_dog(const std::string& dog, const std::shared_ptr<const LiveFrame>& frame) {
+  const auto it = dogs.find(dog);
+  if (it == dogs.end()) return;
+  std::erase_if(it->second.watchers, [](const std::weak_ptr<Socket>& w) { return w.expired(); });
+  if (it->second.watchers.empty()) {
+    dogs.erase(it);
+    return;
+  }
+  for (auto& w : it->second.watchers)
+    if (auto s = w.lock()) s->send_frame(frame);
 }
 
 int WebServer::State::running_sessions() const {

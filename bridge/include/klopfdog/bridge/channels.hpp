@@ -27,6 +27,8 @@ inline constexpr std::string_view kBrainInstalledChannel =
     "BRAIN_INSTALLED";  // study brain, lcmt_brain_installed
 inline constexpr std::string_view kStudyTrialChannel =
     "STUDY_TRIAL";  // experimenter's marks, lcmt_trainer_command
+inline constexpr std::string_view kCameraImageChannel =
+    "CAMERA_IMAGE";  // body or web session, lcmt_camera_image (for watchers only)
 
 // A dog name: 1..32 of [A-Za-z0-9_-]. Empty means "no prefix".
 bool valid_dog_name(std::string_view dog);
@@ -48,6 +50,7 @@ struct Channels {
   std::string brain_select{kBrainSelectChannel};
   std::string brain_installed{kBrainInstalledChannel};
   std::string study_trial{kStudyTrialChannel};
+  std::string camera_image{kCameraImageChannel};
 };
 
 }  // namespace klopfdog::bridge

@@ -11,6 +11,7 @@
 #include "klopfdog/lcmt_brain_installed.hpp"
 #include "klopfdog/lcmt_brain_select.hpp"
 #include "klopfdog/lcmt_brain_state.hpp"
+#include "klopfdog/lcmt_camera_image.hpp"
 #include "klopfdog/lcmt_heartbeat.hpp"
 #include "klopfdog/lcmt_link_health.hpp"
 #include "klopfdog/lcmt_sensor_frame.hpp"
@@ -23,12 +24,14 @@ namespace klopfdog::bridge {
 // Names in messages are short; strings are reserved to this so decoding a name never allocates.
 inline constexpr std::size_t kNameCapacity = 32;
 inline constexpr std::size_t kTextCapacity = 256;
+inline constexpr int kCameraImageMaxBytes = 60000;  // a camera picture's JPEG, bytes
 
 // Every message type, with the largest encoding of it a receiver accepts: anything
 // bigger is dropped before decoding. Generous: a sensor frame encodes to about 1 200
 // bytes; a brain state holds the largest brain (core::kMaxInputs x core::kMaxNeurons),
 // which prepare() reserves for; a sensor sample is never published alone and is
-// checked as the part of a sensor frame it is (221 bytes).
+// checked as the part of a sensor frame it is (221 bytes); a camera picture is a JPEG of
+// at most 60 000 bytes.
 // clang-format off
 #define KLOPFDOG_MESSAGE_TYPES(X)                                                 \
   X(lcmt_sensor_frame, 4096)                                                      \
@@ -36,7 +39,8 @@ inline constexpr std::size_t kTextCapacity = 256;
   X(lcmt_stimulus_event, 256) X(lcmt_trainer_command, 1024)                       \
   X(lcmt_heartbeat, 1024) X(lcmt_brain_state, 64 * 1024)                          \
   X(lcmt_brain_select, 256) X(lcmt_brain_installed, 1024)                         \
-  X(lcmt_sensor_sample, 256) X(lcmt_link_health, 1024)
+  X(lcmt_sensor_sample, 256) X(lcmt_link_health, 1024)                           \
+  X(lcmt_camera_image, 64 * 1024)
 // clang-format on
 
 template <class Message>

@@ -60,9 +60,9 @@ class WireWalk {
     for (int i = 0; i < count && shape_ == WireShape::kFits; ++i) string();
   }
 
-  // An int16 array count; one above `capacity` stops the walk.
-  int count(int capacity) noexcept {
-    const std::int64_t value = big_endian(2, true);
+  // An int16 array count (an int32 one with `width` 4); one above `capacity` stops the walk.
+  int count(int capacity, std::size_t width = 2) noexcept {
+    const std::int64_t value = big_endian(width, true);
     if (shape_ != WireShape::kFits) return 0;
     if (value < 0) shape_ = WireShape::kCorrupt;
     if (value > capacity) shape_ = WireShape::kOverCapacity;
@@ -169,6 +169,12 @@ inline void walk(const lcmt_brain_installed*, WireWalk& w) noexcept {
   w.strings(2);  // reason, set
   w.skip(1);
   w.strings(3);  // action, config, us
+}
+
+inline void walk(const lcmt_camera_image*, WireWalk& w) noexcept {
+  w.skip(8 + 4 + 2 + 2);
+  w.string();  // format
+  w.skip(static_cast<std::size_t>(w.count(kCameraImageMaxBytes, 4)));  // size, then the bytes
 }
 
 // How `size` bytes of a Message (fingerprint first) would decode.
