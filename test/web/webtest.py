@@ -266,6 +266,8 @@ class RawSocket:
             self.lock.notify_all()
 
     def _text(self, message):
+        if not isinstance(message, dict):
+            message = {"t": "error", "reason": "not a JSON object from the server: %r" % (message,)}
         with self.lock:
             if message.get("t") == "state":
                 self.states.append(message)
