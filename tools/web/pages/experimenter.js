@@ -132,8 +132,20 @@
     }
   }
 
+  // A dog's name is letters, digits, _ and - (the server refuses anything else too).
+  function watchDog(event) {
+    event.preventDefault();
+    const name = $('watch-dog-name').value.trim();
+    if (!/^[A-Za-z0-9_-]{1,30}$/.test(name)) {
+      status('a dog\'s name is letters, digits, _ or - (at most 30)', true);
+      return;
+    }
+    window.open(KD.url('/watch', { dog: name }), '_blank', 'noopener');
+  }
+
   function start() {
     $('invite-form').addEventListener('submit', invite);
+    $('watch-form').addEventListener('submit', watchDog);
     $('report').href = KD.url('/api/report');
     $('logs').href = KD.url('/api/logs');
     poll();

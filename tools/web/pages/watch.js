@@ -134,9 +134,14 @@
 
   function start() {
     parts = KD.drawDog($('dog'));
-    const session = new URLSearchParams(location.search).get('session') || '';
+    // A web session by its invite, or any dog on the LCM channels by its name (that one
+    // has only its camera's pictures, no view from outside).
+    const params = new URLSearchParams(location.search);
+    const session = params.get('session');
+    const which = session ? { session } : { dog: params.get('dog') || '' };
+    $('outside-view').hidden = !session;
     const views = { 1: KD.frameView($('camera')), 2: KD.frameView($('outside')) };
-    KD.connect('/ws/watch', { session }, { state: onState, frame: KD.frameRouter(views), status });
+    KD.connect('/ws/watch', which, { state: onState, frame: KD.frameRouter(views), status });
   }
 
   if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start);
