@@ -102,7 +102,8 @@ Response reply(const Request& req, http::status status, std::string_view type, s
   res.set("Referrer-Policy", "no-referrer");  // the token is in the URL: it must not leak on
   res.set(
       "Content-Security-Policy",
-      "default-src 'self'; img-src 'self' blob:; connect-src 'self'; style-src 'self'; script-src 'self'");
+      "default-src 'self'; img-src 'self' blob:; connect-src 'self'; style-src 'self'; script-src 'self'" +
+          inline_script_sources());
   res.keep_alive(false);
   res.body() = std::move(body);
   res.prepare_payload();
