@@ -1,18 +1,18 @@
-# Writes OUT, a C++ source holding every file of PAGES_DIR (the web pages) as bytes,
-# so that `klopfdog web` serves exactly this set and reads nothing from disk.
+# Writes OUT, a C++ source holding every file of PAGES_DIR (the web pages) as a raw string
+# literal, so that `klopfdog web` serves exactly this set and reads nothing from disk. Raw
+# strings compile in a moment (1.6 s) where byte arrays of the same 40 KB took minutes and
+# 1.6 GB. The pages are text: a file with a NUL would be cut there.
 file(GLOB pages RELATIVE ${PAGES_DIR} ${PAGES_DIR}/*)
 list(SORT pages)
-set(arrays "")
+set(delimiter "klopfdog_page")
 set(table "")
-set(n 0)
 foreach(page IN LISTS pages)
-  file(READ ${PAGES_DIR}/${page} hex HEX)
-  string(LENGTH "${hex}" hex_length)
-  math(EXPR size "${hex_length} / 2")
-  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
-  string(APPEND arrays "const unsigned char page${n}[] = {${bytes} 0};\n")
-  string(APPEND table "    {\"${page}\", {reinterpret_cast<const char*>(page${n}), ${size}}},\n")
-  math(EXPR n "${n} + 1")
+  file(READ ${PAGES_DIR}/${page} text)
+  string(FIND "${text}" ")${delimiter}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${PAGES_DIR}/${page} holds )${delimiter}\", which ends the raw string it is built into")
+  endif()
+  string(APPEND table "    {\"${page}\", R\"${delimiter}(${text})${delimiter}\"},\n")
 endforeach()
-file(WRITE ${OUT}.tmp "// Generated from tools/web/pages by embed_pages.cmake: do not edit.\n#include \"pages.hpp\"\n\nnamespace klopfdog::web {\nnamespace {\n${arrays}}  // namespace\n\nconst std::vector<PageFile>& page_files() {\n  static const std::vector<PageFile> files{\n${table}  };\n  return files;\n}\n\n}  // namespace klopfdog::web\n")
+file(WRITE ${OUT}.tmp "// Generated from tools/web/pages by embed_pages.cmake: do not edit.\n#include \"pages.hpp\"\n\nnamespace klopfdog::web {\n\nconst std::vector<PageFile>& page_files() {\n  static const std::vector<PageFile> files{\n${table}  };\n  return files;\n}\n\n}  // namespace klopfdog::web\n")
 file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)
