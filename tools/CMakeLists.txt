@@ -37,9 +37,9 @@ target_link_libraries(klopfdog-sim PRIVATE klopfdog_calibration_file klopfdog_si
 klopfdog_command(brain brain/main.cpp)
 target_link_libraries(klopfdog-brain PRIVATE klopfdog_brain_node klopfdog_brain_config klopfdog_cli)
 
-klopfdog_command(body body/main.cpp body/ers7_backend.cpp)
+klopfdog_command(body body/main.cpp body/ers7_backend.cpp body/camera_publisher.cpp)
 target_link_libraries(klopfdog-body PRIVATE klopfdog_calibration_file klopfdog_bridge klopfdog_sim_body klopfdog_brain_config klopfdog_cli)
-target_link_libraries(klopfdog-body PRIVATE klopfdog_ers7_link)
+target_link_libraries(klopfdog-body PRIVATE klopfdog_ers7_link klopfdog::opencv)
 
 klopfdog_command(ers7-emulator ers7_emulator/main.cpp)
 # The emulator loads klopfdog's own memory stick (robot/openr: its Makefile through the host SDK)

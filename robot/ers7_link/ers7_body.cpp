@@ -466,6 +466,7 @@ void Ers7Body::Link::detect_ball() {
   const cv::Mat cr(image_height, image_width, CV_8UC1, image.data() + plane);
   const cv::Mat cb(image_height, image_width, CV_8UC1, image.data() + 2 * plane);
   vision::ycrcb_planes_to_bgr(y, cr, cb, bgr, scratch);
+  if (config.on_camera_image) config.on_camera_image(bgr);
   // The colour box is the same at any scale; the noise floor shrinks with the pixel count.
   vision::BallColourRange range = detector.range();
   const int scale = ers7::kCameraWidth / image_width;

@@ -49,7 +49,7 @@ set_tests_properties(bridge.brain_links_no_simulator PROPERTIES LABELS bridge)
 
 # lcm-spy finds every klopfdog type in the jar the build makes (no window needed).
 add_test(NAME bridge.lcm_spy_finds_types COMMAND ${CMAKE_SOURCE_DIR}/tools/lcm-spy.sh --check)
-set_tests_properties(bridge.lcm_spy_finds_types PROPERTIES LABELS bridge PASS_REGULAR_EXPRESSION "decode 11 klopfdog LCM types"
+set_tests_properties(bridge.lcm_spy_finds_types PROPERTIES LABELS bridge PASS_REGULAR_EXPRESSION "decode 12 klopfdog LCM types"
                      ENVIRONMENT KLOPFDOG_LCMTYPES_JAR=${CMAKE_BINARY_DIR}/share/java/klopfdog-lcmtypes.jar)
 
 # In a network namespace of its own (only a downed loopback: no route at all) the

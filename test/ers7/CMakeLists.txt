@@ -22,7 +22,7 @@ set_tests_properties(ers7.protocol_cxx98_sources PROPERTIES LABELS ers7)
 
 # The whole chain of processes over real LCM: it needs the multicast route (test/bridge).
 klopfdog_gtest(test_ers7_chain
-  SOURCES test_ers7_chain.cpp
+  SOURCES test_ers7_chain.cpp test_body_camera.cpp
   LIBS klopfdog_bridge klopfdog_ers7_link
   LABELS ers7 bridge)
 add_dependencies(test_ers7_chain klopfdog-body klopfdog-brain klopfdog-ers7-emulator)

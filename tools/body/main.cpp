@@ -7,6 +7,7 @@
 // waits for the brain's ack) or wall (one frame per 32 ms of wall-clock time).
 #include <time.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "calibration_file.hpp"
+#include "camera_publisher.hpp"
 #include "cli.hpp"
 #include "ers7_backend.hpp"
 #include "klopfdog/bridge/body_loop.hpp"
@@ -31,13 +33,14 @@ using namespace klopfdog;
 constexpr const char* kUsage =
     "usage: klopfdog body --backend sim [--pace fast|lockstep|wall] [--seconds S] [--dog NAME] [--lcm-url "
     "URL]\n"
-    "                     [--calibration FILE] [--seed N] [--lie] [--no-camera]\n"
+    "                     [--calibration FILE] [--seed N] [--lie] [--no-camera] [--pictures-per-s X]\n"
     "\n"
     "  --pace       fast: run ahead of the wall clock without waiting for the brain;\n"
     "               lockstep: each sensor update waits for the brain's ack (default); wall: one\n"
     "               update per 32 ms of wall-clock time\n"
     "  --seconds S  stop after S seconds of simulated time (default: run until interrupted)\n"
-    "  --lie        the dog starts lying down\n";
+    "  --lie        the dog starts lying down\n"
+    "  --pictures-per-s X  the camera on CAMERA_IMAGE for people watching (default 5; 0: none)\n";
 std::string usage() { return std::string(kUsage) + body::kErs7Usage; }
 
 struct Options {
@@ -48,7 +51,8 @@ struct Options {
   std::uint64_t seed = 1;
   bool lie = false;
   bool camera = true;
-  bool ers7 = false;  // the real dog (or the emulator) instead of the simulator
+  double pictures_per_s = 5.0;  // CAMERA_IMAGE, for people watching; 0: none
+  bool ers7 = false;            // the real dog (or the emulator) instead of the simulator
   ers7_link::Ers7BodyConfig robot;
 };
 
@@ -78,6 +82,9 @@ Options parse(cli::Arguments& args) {
   o.seed = std::stoull(args.option("seed", "1"));
   o.lie = args.flag("lie");
   o.camera = !args.flag("no-camera");
+  o.pictures_per_s = std::stod(args.option("pictures-per-s", "5"));
+  if (!(o.pictures_per_s >= 0 && o.pictures_per_s <= 30))
+    throw cli::UsageError("--pictures-per-s must be 0..30");
   args.positional();
   if (o.seconds < 0) throw cli::UsageError("--seconds must not be negative");
   return o;
@@ -109,6 +116,7 @@ struct Backend {
   std::function<double()> time_s;
   bridge::BodyLoop::Hooks hooks;
   bridge::Pace pace;
+  std::function<void(std::int64_t utime)> after_step;  // may be empty
 };
 
 int run_loop(const Options& options, Backend& backend, bridge::Transport& transport) {
@@ -120,6 +128,7 @@ int run_loop(const Options& options, Backend& backend, bridge::Transport& transp
   for (long long n = 1; !cli::stop_requested; ++n) {
     if (end_s > 0 && backend.time_s() >= end_s - 1e-9) break;
     loop.step();
+    if (backend.after_step) backend.after_step(loop.last_update().utime);
     loop.pace(start, n, &cli::stop_requested);
   }
   loop.publish_heartbeat("shutting down", lcmt_heartbeat::STATE_SHUTTING_DOWN);
@@ -128,12 +137,23 @@ int run_loop(const Options& options, Backend& backend, bridge::Transport& transp
 
 // Builds the body the options name, runs it until stopped and shuts it down.
 int run_body(const Options& options) {
-  bridge::LcmTransport transport(bridge::resolve_lcm_url(options.lcm_url));
+  const auto lcm_url = bridge::resolve_lcm_url(options.lcm_url);
+  bridge::LcmTransport transport(lcm_url);
+  // The camera's pictures for people watching, published off the body's loop.
+  std::unique_ptr<body::CameraPublisher> pictures;
+  if (options.camera && options.pictures_per_s > 0)
+    pictures = std::make_unique<body::CameraPublisher>(lcm_url, options.dog, options.pictures_per_s);
+  std::atomic<std::int64_t> last_utime{0};  // the loop's, for the robot link's pictures
   std::unique_ptr<sim::SimBody> sim_body;
   std::unique_ptr<body::Ers7Backend> ers7;
   std::unique_ptr<Backend> backend;
   if (options.ers7) {
-    ers7 = std::make_unique<body::Ers7Backend>(options.robot, transport, options.dog);
+    auto robot = options.robot;
+    if (pictures)
+      robot.on_camera_image = [&pictures, &last_utime](const cv::Mat& bgr) {
+        pictures->offer(last_utime, bgr);
+      };
+    ers7 = std::make_unique<body::Ers7Backend>(robot, transport, options.dog);
     auto& dog = ers7->body();
     const auto started = std::chrono::steady_clock::now();
     bridge::BodyLoop::Hooks hooks;
@@ -146,7 +166,8 @@ int run_body(const Options& options) {
         [started] {
           return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         },
-        hooks, bridge::Pace::kRobot});  // the dog's own 32 ms clock paces it
+        hooks, bridge::Pace::kRobot,  // the dog's own 32 ms clock paces it
+        [&last_utime](std::int64_t utime) { last_utime = utime; }});
   } else {
     sim::SimBodyConfig config;
     config.world.seed = options.seed;
@@ -157,7 +178,10 @@ int run_body(const Options& options) {
     sim::SimBody& sim = *sim_body;
     bridge::BodyLoop::Hooks hooks;
     hooks.trainer = [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); };
-    backend.reset(new Backend{sim, [&sim] { return sim.ground_truth().time_s; }, hooks, options.pace});
+    const auto show = [&sim, &pictures](std::int64_t utime) {
+      if (pictures && pictures->due()) pictures->offer(utime, sim.camera_image());
+    };
+    backend.reset(new Backend{sim, [&sim] { return sim.ground_truth().time_s; }, hooks, options.pace, show});
   }
   hal::Body& body = backend->body;
   // Whatever the job throws is a failure at run time: the reason on stderr, exit 1.

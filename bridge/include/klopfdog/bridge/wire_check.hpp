@@ -173,7 +173,7 @@ inline void walk(const lcmt_brain_installed*, WireWalk& w) noexcept {
 
 inline void walk(const lcmt_camera_image*, WireWalk& w) noexcept {
   w.skip(8 + 4 + 2 + 2);
-  w.string();  // format
+  w.string();                                                          // format
   w.skip(static_cast<std::size_t>(w.count(kCameraImageMaxBytes, 4)));  // size, then the bytes
 }
 

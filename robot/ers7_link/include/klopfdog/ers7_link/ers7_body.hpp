@@ -13,11 +13,14 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "klopfdog/robot/hal.hpp"
 #include "link.hpp"
@@ -31,6 +34,9 @@ struct Ers7BodyConfig {
   int camera_fps = 8;             // asked of the robot (its config is the ceiling); 0: no camera
   int camera_scale = 2;           // 1: 208 x 160, 2: 104 x 80 (the default), 4: 52 x 40
   std::chrono::milliseconds silence_timeout{1000};  // no frame for this long: reconnect
+  // Hears each complete camera picture (BGR) on the link's thread, for people watching
+  // the dog; may be empty. It must neither block nor throw: the link waits for it.
+  std::function<void(const cv::Mat& bgr)> on_camera_image;
 };
 
 // "HOST[:PORT]" into the config; throws std::invalid_argument on a bad port.
