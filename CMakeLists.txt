@@ -16,6 +16,9 @@ option(KLOPFDOG_EIGEN_NO_MALLOC "Make Eigen abort on any allocation inside a no-
 # and UBSan of their own, and a benchmark's figures mean nothing under a sanitizer.
 option(KLOPFDOG_FUZZ "Build the libFuzzer targets (clang) and their tests" ON)
 option(KLOPFDOG_BENCHMARKS "Build the benchmarks and their smoke tests" ON)
+# The sanitizer build leaves out the web study too: Boost.Beast's templates take four
+# minutes to compile under the sanitizers, more than CI's budget has room for.
+option(KLOPFDOG_WEB "Build klopfdog web (the study online) and its tests" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(KlopfdogBuild)

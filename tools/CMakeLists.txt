@@ -78,4 +78,6 @@ target_link_libraries(klopfdog-study-report PRIVATE klopfdog_study klopfdog_brid
 klopfdog_command(study-console study_console/main.cpp)
 target_link_libraries(klopfdog-study-console PRIVATE klopfdog_study klopfdog_bridge klopfdog_cli)
 target_compile_definitions(klopfdog-study-console PRIVATE KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")
-add_subdirectory(web)
+if(KLOPFDOG_WEB)
+  add_subdirectory(web)
+endif()

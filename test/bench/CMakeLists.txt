@@ -53,8 +53,10 @@ set_tests_properties(bench_study_scaling.smoke PROPERTIES LABELS benchmark)
 
 # klopfdog web: sessions at once with their picture rate and pace, and the press and US
 # latencies (docs/web.md). The smoke run: two clients, a few presses; figures printed only.
-add_test(NAME bench_web.smoke
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_web.py --smoke
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/web-smoke --lcm-port 7796)
-set_tests_properties(bench_web.smoke PROPERTIES LABELS benchmark TIMEOUT 180 FIXTURES_REQUIRED multicast_route
-                     ENVIRONMENT "KLOPFDOG_BIN_DIR=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")
+if(KLOPFDOG_WEB)
+  add_test(NAME bench_web.smoke
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_web.py --smoke
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/web-smoke --lcm-port 7796)
+  set_tests_properties(bench_web.smoke PROPERTIES LABELS benchmark TIMEOUT 180 FIXTURES_REQUIRED multicast_route
+                       ENVIRONMENT "KLOPFDOG_BIN_DIR=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")
+endif()
