@@ -15,7 +15,7 @@ DEBIAN_PACKAGES=(
   iproute2
   tmux
   slurm-wlm munge
-  nlohmann-json3-dev chromium chromium-driver python3-selenium
+  libboost-dev nlohmann-json3-dev chromium chromium-driver python3-selenium
 )
 PYPI_PACKAGES=(lcm)
 
