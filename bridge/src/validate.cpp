@@ -234,11 +234,17 @@ namespace {
 
 void reserve_name(std::string& name) { name.reserve(kNameCapacity); }
 
+// A message of today's schema with every field at its default, before its buffers are sized.
+template <typename Message>
+void start_fresh(Message& m) {
+  m = Message{};
+  m.schema_version = Message::SCHEMA_VERSION;
+}
+
 }  // namespace
 
 void prepare(lcmt_sensor_frame& m) {
-  m = lcmt_sensor_frame{};
-  m.schema_version = lcmt_sensor_frame::SCHEMA_VERSION;
+  start_fresh(m);
   m.sample_count = 1;
   for (int i = 0; i < hal::kStimulusCount; ++i) {
     reserve_name(m.stimulus_names[i]);
@@ -247,15 +253,13 @@ void prepare(lcmt_sensor_frame& m) {
 }
 
 void prepare(lcmt_action_command& m) {
-  m = lcmt_action_command{};
-  m.schema_version = lcmt_action_command::SCHEMA_VERSION;
+  start_fresh(m);
   reserve_name(m.action_name);
   m.action_name = "none";
 }
 
 void prepare(lcmt_action_event& m) {
-  m = lcmt_action_event{};
-  m.schema_version = lcmt_action_event::SCHEMA_VERSION;
+  start_fresh(m);
   reserve_name(m.action_name);
   reserve_name(m.reason_name);
   m.action_name = "none";
@@ -263,29 +267,25 @@ void prepare(lcmt_action_event& m) {
 }
 
 void prepare(lcmt_stimulus_event& m) {
-  m = lcmt_stimulus_event{};
-  m.schema_version = lcmt_stimulus_event::SCHEMA_VERSION;
+  start_fresh(m);
   reserve_name(m.input);
 }
 
 void prepare(lcmt_trainer_command& m) {
-  m = lcmt_trainer_command{};
-  m.schema_version = lcmt_trainer_command::SCHEMA_VERSION;
+  start_fresh(m);
   reserve_name(m.sensor);
   m.note.reserve(kTextCapacity);
 }
 
 void prepare(lcmt_heartbeat& m) {
-  m = lcmt_heartbeat{};
-  m.schema_version = lcmt_heartbeat::SCHEMA_VERSION;
+  start_fresh(m);
   reserve_name(m.process);
   m.text.reserve(kTextCapacity);
   m.last_frame_number = -1;
 }
 
 void prepare(lcmt_brain_state& m) {
-  m = lcmt_brain_state{};
-  m.schema_version = lcmt_brain_state::SCHEMA_VERSION;
+  start_fresh(m);
   reserve_name(m.model);
   reserve_name(m.selected_action);
   // The first message of a shape sizes the arrays; later ones of the same shape
@@ -300,15 +300,13 @@ void prepare(lcmt_brain_state& m) {
 }
 
 void prepare(lcmt_brain_select& m) {
-  m = lcmt_brain_select{};
-  m.schema_version = lcmt_brain_select::SCHEMA_VERSION;
+  start_fresh(m);
   m.set.reserve(kNameCapacity);
   m.action.reserve(kNameCapacity);
 }
 
 void prepare(lcmt_brain_installed& m) {
-  m = lcmt_brain_installed{};
-  m.schema_version = lcmt_brain_installed::SCHEMA_VERSION;
+  start_fresh(m);
   m.request = -1;
   m.after_frame_number = -1;
   for (auto* name : {&m.set, &m.action}) name->reserve(kNameCapacity);
@@ -330,15 +328,13 @@ const char* validate(const lcmt_camera_image& m) noexcept {
 }
 
 void prepare(lcmt_camera_image& m) {
-  m = lcmt_camera_image{};
-  m.schema_version = lcmt_camera_image::SCHEMA_VERSION;
+  start_fresh(m);
   m.format.reserve(kNameCapacity);
   m.data.reserve(kCameraImageMaxBytes);
 }
 
 void prepare(lcmt_link_health& m) {
-  m = lcmt_link_health{};
-  m.schema_version = lcmt_link_health::SCHEMA_VERSION;
+  start_fresh(m);
   m.robot.reserve(kTextCapacity);
   m.text.reserve(kTextCapacity);
   m.round_trip_ms = -1.0;

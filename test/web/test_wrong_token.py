@@ -2,8 +2,6 @@
 403 (a participant's token opens no experimenter's door), no path leaves the served set, and a
 socket from another origin is refused. The right tokens, for contrast, open everything."""
 
-import base64
-import hashlib
 import re
 import urllib.parse
 
@@ -82,17 +80,22 @@ def in_the_browser(server, invite, link, out):
         driver.quit()
 
 
-def inline_scripts_allowed(server, path):
-    """Every inline script of a page is allowed by the page's Content-Security-Policy (by its
-    hash): otherwise the browser runs none of them and the page never loads its assets."""
+def assets_carry_the_token(server, path, token):
+    """A page runs no inline script (the policy allows this origin's scripts only) and asks for
+    its style sheet and scripts with its own token, which the server filled in."""
     code, headers, body = webtest.request("GET", server.base + path)
     check(code == 200, "GET %s answered %d" % (path, code))
     policy = {k.lower(): v for k, v in headers.items()}.get("content-security-policy", "")
-    scripts = re.findall(r"<script(?![^>]*\bsrc=)[^>]*>(.*?)</script>", body.decode(), re.S)
-    for script in scripts:
-        digest = "'sha256-%s'" % base64.b64encode(hashlib.sha256(script.encode()).digest()).decode()
-        check(not policy or digest in policy, "%s: the policy %r does not allow its inline script %s"
-              % (path, policy, digest))
+    check("script-src 'self'" in policy and "unsafe-inline" not in policy and "sha256" not in policy,
+          "%s: the policy %r should allow this origin's scripts and nothing else" % (path, policy))
+    text = body.decode()
+    inline = re.findall(r"<script(?![^>]*\bsrc=)[^>]*>", text)
+    check(not inline, "%s has inline scripts: %r" % (path, inline))
+    assets = re.findall(r'(?:src|href)="(/static/[^"]*)"', text)
+    check(len(assets) >= 3, "%s names %d assets, not its style sheet and two scripts" % (path, len(assets)))
+    for asset in assets:
+        check(asset.endswith("?k=" + token), "%s asks for %s without its own token" % (path, asset))
+    check("{{" not in text, "%s still has an unfilled slot" % path)
 
 
 def main(args, cleanups):
@@ -101,13 +104,13 @@ def main(args, cleanups):
     code, body = status(server, "/")
     check(code == 200 and b"experimenter" in body, "/ answered %d: %r" % (code, body[:200]))
     pages_and_assets(server, invite)
-    for path in ("/participant?k=" + invite, "/static/style.css?k=" + invite, "/static/dog.js?k=" +
-                 server.exp_token, "/experimenter?k=" + server.exp_token,
-                 "/watch?" + urllib.parse.urlencode({"k": server.exp_token, "session": invite})):
+    for path in ("/static/style.css?k=" + invite, "/static/dog.js?k=" + server.exp_token):
         code, _ = status(server, path)
         check(code == 200, "GET %s with its right token answered %d" % (path, code))
-        if "/static/" not in path:
-            inline_scripts_allowed(server, path)
+    for path, token in (("/participant?k=" + invite, invite), ("/experimenter?k=" + server.exp_token, server.exp_token),
+                        ("/watch?" + urllib.parse.urlencode({"k": server.exp_token, "session": invite}),
+                         server.exp_token)):
+        assets_carry_the_token(server, path, token)
     sockets(server, invite)
     in_the_browser(server, invite, link, args.out)
 

@@ -3,7 +3,6 @@
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 file(GLOB KLOPFDOG_WEB_PAGES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pages/*)
 set(KLOPFDOG_WEB_PAGES_CPP ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cpp)
@@ -18,7 +17,7 @@ klopfdog_command(web main.cpp web_server.cpp participant_session.cpp dog_watch.c
                  ${KLOPFDOG_WEB_PAGES_CPP})
 target_include_directories(klopfdog-web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(klopfdog-web PRIVATE klopfdog_study_sim klopfdog_brain_config klopfdog_cli Boost::headers
-                                           nlohmann_json::nlohmann_json Threads::Threads OpenSSL::Crypto klopfdog::opencv)
+                                           nlohmann_json::nlohmann_json Threads::Threads klopfdog::opencv)
 target_compile_definitions(klopfdog-web PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
                                                 KLOPFDOG_VERSION="${KLOPFDOG_VERSION}")
 add_dependencies(klopfdog-web klopfdog-study-report)

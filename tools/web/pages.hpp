@@ -17,8 +17,8 @@ const std::vector<PageFile>& page_files();
 
 // The page called `name`, or nullptr when the set has none of that name.
 const PageFile* find_page(std::string_view name);
-// The Content-Security-Policy's sources for the pages' inline scripts: " 'sha256-…'" each.
-const std::string& inline_script_sources();
+// A page's text with its token filled in where it says {{k}} (the links to its assets).
+std::string with_token(std::string_view body, std::string_view token);
 // The Content-Type for a page of that name (by its extension).
 std::string_view content_type(std::string_view name);
 

@@ -102,8 +102,7 @@ Response reply(const Request& req, http::status status, std::string_view type, s
   res.set("Referrer-Policy", "no-referrer");  // the token is in the URL: it must not leak on
   res.set(
       "Content-Security-Policy",
-      "default-src 'self'; img-src 'self' blob:; connect-src 'self'; style-src 'self'; script-src 'self'" +
-          inline_script_sources());
+      "default-src 'self'; img-src 'self' blob:; connect-src 'self'; style-src 'self'; script-src 'self'");
   res.keep_alive(false);
   res.body() = std::move(body);
   res.prepare_payload();
@@ -373,7 +372,10 @@ Response WebServer::State::page(const Request& req, const Target& t) {
   const auto serve = [&](std::string_view name) {
     const auto* file = find_page(name);
     if (!file) return text_page(req, http::status::not_found, "Not found", "There is no such page.");
-    return reply(req, http::status::ok, content_type(name), std::string(file->body));
+    const auto type = content_type(name);
+    const bool html = type.substr(0, 9) == "text/html";
+    return reply(req, http::status::ok, type,
+                 html ? with_token(file->body, t.get("k")) : std::string(file->body));
   };
   if (t.path == "/") return serve("index.html");
   const auto token = t.get("k");
