@@ -35,12 +35,24 @@ inline constexpr Vec3 kNoseInHead{0.06, 0.0, -0.015};  // camera and head IR, he
 inline constexpr Vec3 kChestIrInTorso{0.095, 0.0, 0.0};
 inline constexpr double kChestIrDownDeg = 12.0;  // below the torso's forward axis
 
+// Where a servo's angle lives: a hinge, one axis of a universal joint (two servo axes
+// meeting in a point), or kept by the model. The tail's two joints and the mouth are
+// kinematic: like the ears they are light and touch nothing, yet a body each on a hinge
+// cost a sixth of the solver's rows. Their servos turn the kept angle at the servo's speed,
+// and the torso and the head carry their masses (docs/simulator.md#physics-model).
+enum class ServoAxis { kHinge, kUniversalFirst, kUniversalSecond, kKinematic };
+
 struct DogModel {
-  std::array<dBodyID, 3 * ers7::kLegCount> leg_bodies{};  // per leg: hip link, upper, lower
   dBodyID torso = nullptr;
   dBodyID head = nullptr;
-  std::vector<dBodyID> bodies;  // every body, torso first
-  std::array<dJointID, ers7::kJointCount> joints{};
+  // Where the torso's and the head's boxes have their centres, in their bodies' frames
+  // (the bodies' origins are their mass centres, the carried parts included).
+  Vec3 torso_centre_in_body{};
+  Vec3 head_centre_in_body{};
+  std::vector<dBodyID> bodies;                            // every body, torso first
+  std::array<dJointID, ers7::kJointCount> joints{};       // null for a kinematic joint
+  std::array<ServoAxis, ers7::kJointCount> servo_axes{};  // kKinematic where joints[] is null
+  std::array<double, ers7::kJointCount> kinematic_rad{};  // a kinematic joint's angle
   std::array<ServoSpec, ers7::kJointCount> servos{};
   std::array<dGeomID, ers7::kLegCount> paws{};
   dGeomID torso_geom = nullptr;
@@ -54,7 +66,12 @@ struct DogModel {
 // back), torso centre at `torso_centre`, its geoms in `space`.
 void build_dog(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre);
 
-// Sets each hinge's stops to the ERS-7 joint limits (done once the dog is in a pose
+// A servo's angle, and one of its joint's parameters (dParamVel, dParamFMax, dParamLoStop,
+// dParamHiStop) for that servo's axis; a kinematic joint has none.
+double servo_angle(const DogModel& dog, int joint);
+void set_servo(const DogModel& dog, int joint, int parameter, double value);
+
+// Sets each servo's stops to the ERS-7 joint limits (done once the dog is in a pose
 // inside them).
 void set_joint_stops(const DogModel& dog);
 

@@ -49,6 +49,7 @@ void init_ode_once() {
 }
 
 Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+Vec3 plus(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 
 Rotation to_rotation(const dReal* r) {  // ODE's 3x4 padded matrix -> row-major 3x3
   return {r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10]};
@@ -263,11 +264,16 @@ void DogWorld::Impl::drive_servos() {
   const double progress = static_cast<double>(step_in_frame + 1) / steps_per_frame;
   for (int j = 0; j < ers7::kJointCount; ++j) {
     if (limp[static_cast<std::size_t>(j)]) continue;
-    const double rate = (target[j] - previous_target[j]) / kFrameS;  // feed-forward of the motion
     const double goal = previous_target[j] + progress * (target[j] - previous_target[j]);
-    const double error = goal - dJointGetHingeAngle(dog.joints[j]);
     const double limit = dog.servos[j].max_speed_rad_s;
-    dJointSetHingeParam(dog.joints[j], dParamVel, std::clamp(rate + kServoGainPerS * error, -limit, limit));
+    if (dog.servo_axes[j] == detail::ServoAxis::kKinematic) {  // turns toward the goal at the servo's speed
+      const double most = limit * config.physics_step_s;
+      dog.kinematic_rad[j] += std::clamp(goal - dog.kinematic_rad[j], -most, most);
+      continue;
+    }
+    const double rate = (target[j] - previous_target[j]) / kFrameS;  // feed-forward of the motion
+    const double error = goal - detail::servo_angle(dog, j);
+    detail::set_servo(dog, j, dParamVel, std::clamp(rate + kServoGainPerS * error, -limit, limit));
   }
 }
 
@@ -317,7 +323,7 @@ void DogWorld::Impl::place_hand() {
   const double down = detail::kChestIrDownDeg * kPi / 180.0;
   const Vec3 local = {detail::kChestIrInTorso.x + 0.05 * std::cos(down), 0.0,
                       detail::kChestIrInTorso.z - 0.05 * std::sin(down)};
-  const Vec3 centre = body_point(dog.torso, local);
+  const Vec3 centre = body_point(dog.torso, plus(local, dog.torso_centre_in_body));
   dGeomSetPosition(hand, centre.x, centre.y, centre.z);
   dGeomSetRotation(hand, dBodyGetRotation(dog.torso));
 }
@@ -349,13 +355,13 @@ int DogWorld::Impl::touch_value(bool is_pressed) {
 void DogWorld::Impl::refresh_sensors() {
   frame.time_s = time;
   frame.frame_number = frame_number;
-  for (int j = 0; j < ers7::kJointCount; ++j) frame.joint_angles_rad[j] = dJointGetHingeAngle(dog.joints[j]);
+  for (int j = 0; j < ers7::kJointCount; ++j) frame.joint_angles_rad[j] = detail::servo_angle(dog, j);
   frame.paw_contact = paw_touching;
   for (int leg = 0; leg < ers7::kLegCount; ++leg)
     frame.paw_positions[leg] = to_vec(dGeomGetPosition(dog.paws[leg]));
 
   BodyState& torso = frame.torso;
-  torso.position = to_vec(dBodyGetPosition(dog.torso));
+  torso.position = to_vec(dGeomGetPosition(dog.torso_geom));  // the box's centre
   torso.rotation = to_rotation(dBodyGetRotation(dog.torso));
   const dReal* q = dBodyGetQuaternion(dog.torso);
   torso.quaternion = {q[0], q[1], q[2], q[3]};
@@ -371,13 +377,13 @@ void DogWorld::Impl::refresh_sensors() {
   frame.accelerometer_mps2 = to_vec(in_body);
   velocity_at_frame_start = v;
 
-  frame.camera.position = body_point(dog.head, detail::kNoseInHead);
+  frame.camera.position = body_point(dog.head, plus(detail::kNoseInHead, dog.head_centre_in_body));
   frame.camera.forward = body_vector(dog.head, {1, 0, 0});
   frame.camera.up = body_vector(dog.head, {0, 0, 1});
 
   place_hand();
   const double down = detail::kChestIrDownDeg * kPi / 180.0;
-  const Vec3 chest_origin = body_point(dog.torso, detail::kChestIrInTorso);
+  const Vec3 chest_origin = body_point(dog.torso, plus(detail::kChestIrInTorso, dog.torso_centre_in_body));
   const Vec3 chest_direction = body_vector(dog.torso, {std::cos(down), 0, -std::sin(down)});
   const double chest = cast(chest_origin, chest_direction, 2.0, &frame.chest_ir_hit);
   frame.chest_ir_mm = clamp_mm(chest, ers7::kChestIrMinMm, ers7::kChestIrMaxMm);
@@ -449,8 +455,9 @@ void DogWorld::set_joint_limp(int joint, bool limp) {
     w.limp_count += limp ? 1 : -1;
   }
   w.limp[at] = limp;
-  dJointSetHingeParam(w.dog.joints[at], dParamVel, 0.0);
-  dJointSetHingeParam(w.dog.joints[at], dParamFMax, limp ? 0.0 : w.dog.servos[at].max_torque_nm);
+  // A limp kinematic joint stays where it is: it has no parameters.
+  detail::set_servo(w.dog, joint, dParamVel, 0.0);
+  detail::set_servo(w.dog, joint, dParamFMax, limp ? 0.0 : w.dog.servos[at].max_torque_nm);
 }
 
 bool DogWorld::joint_limp(int joint) const { return impl_->limp[static_cast<std::size_t>(joint)]; }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "sim_fixtures.hpp"
@@ -38,6 +39,37 @@ TEST(SimModel, JointSignsPutTheLyingPawsWhereTheMotionModuleSays) {
     EXPECT_NEAR(paw.x, front ? 0.195 : -0.195, 0.02) << "paw " << leg;
     EXPECT_GT(left ? paw.y : -paw.y, ers7::kShoulderLateral) << "paw " << leg << " abducted outward";
   }
+}
+
+// The mouth and the tail are kinematic: their angles follow the targets at the small
+// servo's 6 rad/s (no body, no gravity), a limp one stays put; the neck's pan and nod
+// (one universal joint) turn the camera as the two hinges did.
+TEST(SimModel, KinematicTailAndMouthFollowAtServoSpeedAndTheNeckTurnsTheCamera) {
+  DrivenDog dog;
+  dog.run(0.5);
+  const JointAngles before = dog.world.sensors().joint_angles_rad;
+  JointAngles targets = before;
+  targets[ers7::kTailPan] = 0.6;
+  targets[ers7::kMouth] = -0.5;
+  targets[ers7::kNeckPan] = 0.5;
+  dog.world.set_joint_targets(targets);
+  dog.world.step_frame();
+  // One 8 ms frame at 6 rad/s: 48 mrad at the most.
+  EXPECT_NEAR(dog.world.sensors().joint_angles_rad[ers7::kTailPan], before[ers7::kTailPan] + 0.048, 1e-9);
+  EXPECT_NEAR(dog.world.sensors().joint_angles_rad[ers7::kMouth], before[ers7::kMouth] - 0.048, 1e-9);
+  for (int i = 0; i < 40; ++i) dog.world.step_frame();
+  const WorldSample& now = dog.world.sensors();
+  EXPECT_DOUBLE_EQ(now.joint_angles_rad[ers7::kTailPan], 0.6);
+  EXPECT_DOUBLE_EQ(now.joint_angles_rad[ers7::kMouth], -0.5);
+  EXPECT_NEAR(now.joint_angles_rad[ers7::kNeckPan], 0.5, 0.05);
+  const double heading = std::atan2(now.camera.forward.y, now.camera.forward.x) -
+                         std::atan2(now.torso.rotation[3], now.torso.rotation[0]);
+  EXPECT_NEAR(heading, 0.5, 0.08) << "the camera looks where the neck pans";
+  dog.world.set_joint_limp(ers7::kTailPan, true);
+  targets[ers7::kTailPan] = -0.6;
+  dog.world.set_joint_targets(targets);
+  for (int i = 0; i < 10; ++i) dog.world.step_frame();
+  EXPECT_DOUBLE_EQ(dog.world.sensors().joint_angles_rad[ers7::kTailPan], 0.6) << "a limp tail stays put";
 }
 
 TEST(SimPosture, StandsSixtySecondsWithoutFalling) {
