@@ -45,7 +45,7 @@ std::int64_t now_ns() noexcept {
       .count();
 }
 
-bool same_point(const SceneVector& a, const SceneVector& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+bool same_point(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 // Exactly the camera, ball and room of the picture before. The room's boxes are walls,
 // which never move once placed, so their count tells whether the room changed.

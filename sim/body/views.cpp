@@ -7,8 +7,8 @@ namespace {
 
 SceneBox scene_box(const ShapeBox& box, SceneColour colour) {
   SceneBox shape;
-  shape.centre = {box.centre.x, box.centre.y, box.centre.z};
-  shape.half_extents = {box.half_extents.x, box.half_extents.y, box.half_extents.z};
+  shape.centre = box.centre;
+  shape.half_extents = box.half_extents;
   shape.rotation = box.rotation;
   shape.colour = colour;
   return shape;
@@ -64,7 +64,7 @@ CameraScene third_person_scene(DogWorld& world, const DogLights& lights) {
   const double dx = p.x - scene.camera.position.x, dy = p.y - scene.camera.position.y, dz = p.z - kHeight;
   const double n = std::sqrt(dx * dx + dy * dy + dz * dz);
   scene.camera.forward = {dx / n, dy / n, dz / n};
-  scene.ball.centre = {s.ball_position.x, s.ball_position.y, s.ball_position.z};
+  scene.ball.centre = s.ball_position;
   scene.ball.radius = kBallRadius;
   scene.ball.visible = s.ball_visible;
   const SceneColour dog{0.85f, 0.85f, 0.8f};

@@ -6,9 +6,8 @@
 namespace klopfdog::sim {
 using namespace detail;
 
-std::optional<cv::Point2d> project_to_image(const CameraScene& scene, SceneVector world_point,
-                                            cv::Size image) {
-  const SceneVector point = to_camera(scene.camera, camera_basis(scene.camera), world_point);
+std::optional<cv::Point2d> project_to_image(const CameraScene& scene, Vec3 world_point, cv::Size image) {
+  const Vec3 point = to_camera(scene.camera, camera_basis(scene.camera), world_point);
   if (point.z <= 0.0) return std::nullopt;
   const double ndc_x = point.x / point.z / half_width_tangent();
   const double ndc_y = point.y / point.z / half_height_tangent();
@@ -30,7 +29,7 @@ double outside_side_plane(double lateral, double depth, double tangent) {
 bool ball_may_be_visible(const CameraScene& scene, cv::Size image) {
   const SceneBall& ball = scene.ball;
   if (!ball.visible || ball.radius <= 0.0) return false;
-  const SceneVector centre = to_camera(scene.camera, camera_basis(scene.camera), ball.centre);
+  const Vec3 centre = to_camera(scene.camera, camera_basis(scene.camera), ball.centre);
   // The margin covers rasterisation (a few pixels at the ball's depth) and rounding:
   // a sphere this much outside every plane leaves no pixel of the image.
   const double pixel_angle =
@@ -67,7 +66,7 @@ std::optional<cv::Rect> ball_image_region(const CameraScene& scene, cv::Size ima
   if (!ball_may_be_visible(scene, image)) return std::nullopt;
   const cv::Rect whole(0, 0, image.width, image.height);
   const SceneBall& ball = scene.ball;
-  const SceneVector centre = to_camera(scene.camera, camera_basis(scene.camera), ball.centre);
+  const Vec3 centre = to_camera(scene.camera, camera_basis(scene.camera), ball.centre);
   double x_low, x_high, y_low, y_high;
   if (centre.z < 2.0 * ball.radius || !projected_extent(centre.x, centre.z, ball.radius, &x_low, &x_high) ||
       !projected_extent(centre.y, centre.z, ball.radius, &y_low, &y_high)) {

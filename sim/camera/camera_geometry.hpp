@@ -8,30 +8,30 @@
 
 namespace klopfdog::sim::detail {
 
-inline SceneVector operator-(SceneVector a, SceneVector b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline SceneVector operator*(double s, SceneVector v) { return {s * v.x, s * v.y, s * v.z}; }
-inline double dot(SceneVector a, SceneVector b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline SceneVector cross(SceneVector a, SceneVector b) {
+inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator*(double s, Vec3 v) { return {s * v.x, s * v.y, s * v.z}; }
+inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline SceneVector normalised(SceneVector v) { return (1.0 / std::sqrt(dot(v, v))) * v; }
+inline Vec3 normalised(Vec3 v) { return (1.0 / std::sqrt(dot(v, v))) * v; }
 
 // Right-handed camera frame: x right, y up, the optical axis along `forward`.
 struct CameraBasis {
-  SceneVector right;
-  SceneVector up;
-  SceneVector forward;
+  Vec3 right;
+  Vec3 up;
+  Vec3 forward;
 };
 
 inline CameraBasis camera_basis(const CameraPose& pose) {
-  const SceneVector forward = normalised(pose.forward);
-  const SceneVector right = normalised(cross(forward, pose.up));
+  const Vec3 forward = normalised(pose.forward);
+  const Vec3 right = normalised(cross(forward, pose.up));
   return {right, cross(right, forward), forward};
 }
 
 // A point in camera coordinates: x right, y up, z depth along the optical axis.
-inline SceneVector to_camera(const CameraPose& pose, const CameraBasis& basis, SceneVector world) {
-  const SceneVector offset = world - pose.position;
+inline Vec3 to_camera(const CameraPose& pose, const CameraBasis& basis, Vec3 world) {
+  const Vec3 offset = world - pose.position;
   return {dot(offset, basis.right), dot(offset, basis.up), dot(offset, basis.forward)};
 }
 

@@ -24,7 +24,7 @@ constexpr SceneColour kRoomBackground{0.72f, 0.71f,
 // bounce light strong enough that the ball's underside keeps its colour.
 constexpr float kAmbient = 0.45f;
 constexpr float kDiffuse = 0.6f;
-const SceneVector kLightDirection{0.2, 0.1, 1.0};  // towards the light
+const Vec3 kLightDirection{0.2, 0.1, 1.0};  // towards the light
 
 void vertex_on_unit_sphere(double polar, double azimuth) {
   const double x = std::sin(polar) * std::cos(azimuth);
@@ -124,10 +124,10 @@ void set_fixed_state() {
 // The view matrix (world to eye, GL's eye looks down -z), column-major.
 void load_view(const CameraPose& pose) {
   const CameraBasis basis = camera_basis(pose);
-  const SceneVector& r = basis.right;
-  const SceneVector& u = basis.up;
-  const SceneVector& f = basis.forward;
-  const SceneVector& p = pose.position;
+  const Vec3& r = basis.right;
+  const Vec3& u = basis.up;
+  const Vec3& f = basis.forward;
+  const Vec3& p = pose.position;
   const GLdouble view[16] = {r.x, u.x, -f.x, 0.0, r.y,        u.y,        -f.y,      0.0,
                              r.z, u.z, -f.z, 0.0, -dot(r, p), -dot(u, p), dot(f, p), 1.0};
   glLoadMatrixd(view);
@@ -138,7 +138,7 @@ void set_light(double level) {
   const float diffuse = kDiffuse * static_cast<float>(level);
   const GLfloat ambient_colour[4] = {ambient, ambient, ambient, 1.0f};
   const GLfloat diffuse_colour[4] = {diffuse, diffuse, diffuse, 1.0f};
-  const SceneVector d = normalised(kLightDirection);
+  const Vec3 d = normalised(kLightDirection);
   const GLfloat direction[4] = {static_cast<GLfloat>(d.x), static_cast<GLfloat>(d.y),
                                 static_cast<GLfloat>(d.z), 0.0f};
   glLightfv(GL_LIGHT0, GL_AMBIENT, ambient_colour);
@@ -168,7 +168,7 @@ struct CameraRenderer::Gl {
       throw std::runtime_error("OSMesa: cannot make the camera's context current");
     OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top of the image, as OpenCV has it
   }
-  void draw_floor(const SceneFloor& floor, const SceneVector& around);
+  void draw_floor(const SceneFloor& floor, const Vec3& around);
   void draw_box(const SceneBox& box) const;
   void draw_ball(const SceneBall& ball) const;
 };
@@ -192,7 +192,7 @@ CameraRenderer::CameraRenderer(cv::Size size)
 
 CameraRenderer::~CameraRenderer() = default;
 
-void CameraRenderer::Gl::draw_floor(const SceneFloor& floor, const SceneVector& around) {
+void CameraRenderer::Gl::draw_floor(const SceneFloor& floor, const Vec3& around) {
   const bool colours_changed = floor.colour.r != floor_in_texture.colour.r ||
                                floor.colour.g != floor_in_texture.colour.g ||
                                floor.colour.b != floor_in_texture.colour.b ||

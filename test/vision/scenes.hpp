@@ -22,12 +22,12 @@ inline sim::CameraScene level_camera_scene() {
 
 // A point `distance` from the level camera, `right_deg` to the right of and `up_deg`
 // above the optical axis.
-inline sim::SceneVector in_front_of_level_camera(const sim::CameraScene& scene, double distance,
-                                                 double right_deg, double up_deg) {
+inline sim::Vec3 in_front_of_level_camera(const sim::CameraScene& scene, double distance, double right_deg,
+                                          double up_deg) {
   const double right = std::tan(degrees_to_radians(right_deg));
   const double up = std::tan(degrees_to_radians(up_deg));
   const double norm = std::sqrt(1.0 + right * right + up * up);
-  const sim::SceneVector& eye = scene.camera.position;
+  const sim::Vec3& eye = scene.camera.position;
   // +x forward, -y right (z up, right-handed), +z up
   return {eye.x + distance / norm, eye.y - distance * right / norm, eye.z + distance * up / norm};
 }

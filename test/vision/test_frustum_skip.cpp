@@ -8,7 +8,7 @@
 #include "scenes.hpp"
 
 using klopfdog::sim::CameraScene;
-using klopfdog::sim::SceneVector;
+using klopfdog::sim::Vec3;
 
 namespace {
 
@@ -27,9 +27,9 @@ CameraScene random_camera(std::mt19937& random) {
 }
 
 // Half the balls lie just around the frustum's edge, where a wrong rule would show.
-SceneVector random_ball_centre(const CameraScene& scene, double radius, std::mt19937& random) {
+Vec3 random_ball_centre(const CameraScene& scene, double radius, std::mt19937& random) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const SceneVector& eye = scene.camera.position;
+  const Vec3& eye = scene.camera.position;
   if (unit(random) < 0.5) return {eye.x - 1.5 + 3.0 * unit(random), eye.y - 1.5 + 3.0 * unit(random), radius};
   const double distance = 0.05 + 1.5 * unit(random);
   const double angular_radius = std::asin(std::min(1.0, radius / distance)) * 180.0 / std::numbers::pi;
@@ -42,9 +42,9 @@ SceneVector random_ball_centre(const CameraScene& scene, double radius, std::mt1
       std::tan(klopfdog::test::degrees_to_radians(horizontal_edge ? sign * edge : across * 0.5));
   const double up =
       std::tan(klopfdog::test::degrees_to_radians(horizontal_edge ? across * 0.5 : sign * edge));
-  const SceneVector& f = scene.camera.forward;
-  const SceneVector& u = scene.camera.up;
-  const SceneVector r{f.y * u.z - f.z * u.y, f.z * u.x - f.x * u.z, f.x * u.y - f.y * u.x};
+  const Vec3& f = scene.camera.forward;
+  const Vec3& u = scene.camera.up;
+  const Vec3 r{f.y * u.z - f.z * u.y, f.z * u.x - f.x * u.z, f.x * u.y - f.y * u.x};
   const double norm = std::sqrt(1.0 + right * right + up * up);
   const double s = distance / norm;
   return {eye.x + s * (f.x + right * r.x + up * u.x), eye.y + s * (f.y + right * r.y + up * u.y),

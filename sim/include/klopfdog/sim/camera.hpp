@@ -10,15 +10,9 @@
 #include <vector>
 
 #include "klopfdog/robot/ers7.hpp"
+#include "klopfdog/sim/geometry.hpp"
 
 namespace klopfdog::sim {
-
-// World coordinates in metres, z up; the floor is the plane z = 0.
-struct SceneVector {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-};
 
 struct SceneColour {  // linear RGB, each in [0, 1]
   float r = 0.0f;
@@ -30,14 +24,8 @@ struct SceneColour {  // linear RGB, each in [0, 1]
 // range (docs/vision.md), from the ball's shaded underside to its lit top.
 inline constexpr SceneColour kBallPink{1.0f, 0.35f, 0.65f};
 
-struct CameraPose {
-  SceneVector position;
-  SceneVector forward{1.0, 0.0, 0.0};  // unit vector along the optical axis
-  SceneVector up{0.0, 0.0, 1.0};  // unit vector, the image's up; need not be exactly orthogonal to forward
-};
-
 struct SceneBall {
-  SceneVector centre{0.3, 0.0, 0.03};
+  Vec3 centre{0.3, 0.0, 0.03};
   double radius = 0.03;
   bool visible = true;  // false: the trainer has hidden it; it is not drawn
   SceneColour colour = kBallPink;
@@ -46,9 +34,9 @@ struct SceneBall {
 // A box: the centre, half its size along its own axes, and its orientation as a
 // row-major rotation matrix whose columns are the box's axes in world coordinates.
 struct SceneBox {
-  SceneVector centre;
-  SceneVector half_extents{0.05, 0.05, 0.05};
-  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Vec3 centre;
+  Vec3 half_extents{0.05, 0.05, 0.05};
+  Rotation rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
   SceneColour colour{0.45f, 0.42f, 0.38f};
 };
 
@@ -116,7 +104,7 @@ std::optional<cv::Rect> ball_image_region(const CameraScene& scene,
 
 // Where a world point appears in the image, in pixels with (0, 0) the centre of the
 // top-left pixel (the detector's pixel_x, pixel_y); nothing if it is behind the camera.
-std::optional<cv::Point2d> project_to_image(const CameraScene& scene, SceneVector world_point,
+std::optional<cv::Point2d> project_to_image(const CameraScene& scene, Vec3 world_point,
                                             cv::Size image = {ers7::kCameraWidth, ers7::kCameraHeight});
 
 }  // namespace klopfdog::sim

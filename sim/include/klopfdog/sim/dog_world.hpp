@@ -15,17 +15,9 @@
 
 #include "klopfdog/robot/ers7.hpp"
 #include "klopfdog/robot/hal.hpp"
+#include "klopfdog/sim/geometry.hpp"
 
 namespace klopfdog::sim {
-
-struct Vec3 {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-};
-
-// Row-major 3x3; its columns are the body's x, y, z axes in world coordinates.
-using Rotation = std::array<double, 9>;
 
 using JointAngles = std::array<double, ers7::kJointCount>;
 
@@ -49,12 +41,6 @@ struct BodyState {
   Vec3 angular_velocity;
 };
 
-struct NoseCameraPose {
-  Vec3 position;          // the nose camera, on the front of the head
-  Vec3 forward{1, 0, 0};  // optical axis: the head's forward axis
-  Vec3 up{0, 0, 1};       // the head's up axis
-};
-
 struct WorldSample {
   double time_s = 0.0;
   std::int64_t frame_number = 0;
@@ -68,7 +54,7 @@ struct WorldSample {
   double head_far_ir_mm = kHeadFarIrMaxMm;
   std::array<int, hal::kTouchSensorCount> touch_raw{};  // 0 released, about 40..60 pressed
   BodyState torso;
-  NoseCameraPose camera;
+  CameraPose camera;  // the nose camera, on the front of the head, looking along the head's forward axis
   Vec3 ball_position;
   bool ball_visible = false;
 };
