@@ -1,7 +1,6 @@
 // Builds the simulated ERS-7: torso, head on a three-joint neck, and four legs of rotor,
-// elevator and knee. The tail's two joints and the mouth are kinematic (dog_model.hpp).
-// Masses follow Webots' ERS-7 model where it has them, the rest shares out the ERS-7's
-// 1.65 kg (docs/simulator.md).
+// elevator and knee. The tail's two joints and the mouth are kinematic (dog_model.hpp). Masses follow Webots'
+// ERS-7 model where it has them, the rest shares out the ERS-7's 1.65 kg (docs/simulator.md).
 #include "dog_model.hpp"
 
 #include <cmath>
@@ -66,6 +65,9 @@ dMass box_mass(Vec3 half, double kg) {
   dMassSetBoxTotal(&mass, kg, 2 * half.x, 2 * half.y, 2 * half.z);
   return mass;
 }
+
+// A hind leg's rotor and elevator are one universal joint (see build_leg).
+bool hip_is_universal(int leg) { return leg >= ers7::kLeftBack; }
 
 Vec3 shoulder_in_torso(int leg) {
   const bool front = leg < ers7::kLeftBack;
@@ -153,10 +155,18 @@ void build_leg(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre,
   dBodyID lower =
       capsule_body(dog, world, add(knee, {0, 0, -lower_length / 2}), 0.01, lower_length, kLowerLegMass);
 
-  dBodyID hip = sphere_body(dog, world, shoulder, 0.015, kHipMass);
-  hinge(dog, world, ers7::leg_joint(leg, 0), hip, dog.torso, shoulder, pitch_axis, kLegServo);
-  hinge(dog, world, ers7::leg_joint(leg, 1), upper, hip, shoulder, {side, 0, 0},
-        kLegServo);  // +x lifts a left paw out
+  // The rotor turns about the pitch axis, the elevator (+x lifts a left paw out) about the
+  // leg's forward axis; they meet at the shoulder. A hind leg's are one universal joint,
+  // the torso carrying its hip link; a front leg keeps two hinges and the link between
+  // them (docs/simulator.md#physics-model says why).
+  if (hip_is_universal(leg)) {
+    universal(dog, world, ers7::leg_joint(leg, 0), ers7::leg_joint(leg, 1), upper, dog.torso, shoulder,
+              pitch_axis, {side, 0, 0}, kLegServo);
+  } else {
+    dBodyID hip = sphere_body(dog, world, shoulder, 0.015, kHipMass);
+    hinge(dog, world, ers7::leg_joint(leg, 0), hip, dog.torso, shoulder, pitch_axis, kLegServo);
+    hinge(dog, world, ers7::leg_joint(leg, 1), upper, hip, shoulder, {side, 0, 0}, kLegServo);
+  }
   hinge(dog, world, ers7::leg_joint(leg, 2), lower, upper, knee, pitch_axis, kLegServo);
 
   attach_geom(dog, dCreateCapsule(space, 0.011, ers7::kUpperLeg - 0.022), upper, {}, &dog.part_tag);
@@ -197,9 +207,12 @@ void build_dog(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre)
   dog.servo_axes.fill(ServoAxis::kKinematic);  // the mouth and the tail stay so
   dog.geoms.reserve(16);
   // The torso carries the tail (kinematic: its root 100 mm behind the centre and 30 mm up,
-  // its 70 mm stick beyond) and the four hip links at the shoulders.
+  // its 70 mm stick beyond) and the hind legs' hip links at their shoulders.
   dog.torso = carrier_body(dog, world, torso_centre, box_mass(kTorsoHalfExtents, kTorsoMass),
-                           {{kTailBaseMass, {-0.1, 0, 0.03}}, {kTailMass, {-0.135, 0, 0.03}}},
+                           {{kTailBaseMass, {-0.1, 0, 0.03}},
+                            {kTailMass, {-0.135, 0, 0.03}},
+                            {kHipMass, shoulder_in_torso(ers7::kLeftBack)},
+                            {kHipMass, shoulder_in_torso(ers7::kRightBack)}},
                            &dog.torso_centre_in_body);
   dog.torso_geom = attach_geom(
       dog, dCreateBox(space, 2 * kTorsoHalfExtents.x, 2 * kTorsoHalfExtents.y, 2 * kTorsoHalfExtents.z),
