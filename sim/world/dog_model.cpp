@@ -1,6 +1,8 @@
 // Builds the simulated ERS-7: torso, head on a three-joint neck, and four legs of rotor,
-// elevator and knee. The tail's two joints and the mouth are kinematic (dog_model.hpp). Masses follow Webots'
-// ERS-7 model where it has them, the rest shares out the ERS-7's 1.65 kg (docs/simulator.md).
+// elevator and knee; the neck's pan and nod and a hind leg's rotor and elevator are one
+// universal joint each, the tail's two joints and the mouth are kinematic (dog_model.hpp).
+// Masses follow Webots' ERS-7 model where it has them, the rest shares out the ERS-7's
+// 1.65 kg (docs/simulator.md).
 #include "dog_model.hpp"
 
 #include <cmath>
@@ -203,7 +205,7 @@ void build_head(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre
 }  // namespace
 
 void build_dog(DogModel& dog, dWorldID world, dSpaceID space, Vec3 torso_centre) {
-  dog.bodies.reserve(12);
+  dog.bodies.reserve(16);                      // 13: torso, neck, head, three a front leg, two a hind leg
   dog.servo_axes.fill(ServoAxis::kKinematic);  // the mouth and the tail stay so
   dog.geoms.reserve(16);
   // The torso carries the tail (kinematic: its root 100 mm behind the centre and 30 mm up,
