@@ -1,6 +1,7 @@
 #include "klopfdog/bridge/body_loop.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace klopfdog::bridge {
 
@@ -48,7 +49,11 @@ BodyLoop::BodyLoop(hal::Body& body, Transport& transport, const Channels& channe
       link_(transport, channels,
             {[this](const lcmt_action_command& c) { on_command(c); },
              hooks_.trainer ? hooks_.trainer : [](const lcmt_trainer_command&) {}}),
-      next_heartbeat_(Clock::now()) {}
+      next_heartbeat_(Clock::now()) {
+  if (pace_ == Pace::kRobot && (!hooks_.update_waiting || hooks_.update_fd < 0))
+    throw std::invalid_argument(
+        "a body loop paced by the robot needs its update hooks and descriptor (is the body configured?)");
+}
 
 // A command is the brain speaking: one that arrives after a trip, even in the same
 // poll as the first heartbeat, clears the watchdog and is obeyed.

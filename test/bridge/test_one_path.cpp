@@ -1,8 +1,10 @@
 // The one path, body loop and brain service, in one process on LCM's memq:// queue:
 // the same classes `klopfdog body` and `klopfdog brain` run, without the network.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -63,6 +65,29 @@ TEST(OnePath, TheBodyLoopAndTheBrainServiceTrainTogetherOnMemq) {
   EXPECT_FALSE(loop.watchdog_tripped());
   EXPECT_EQ(brain.counters().received, 30);
   EXPECT_EQ(brain.counters().dropped(), 0);
+}
+
+// A loop paced by the robot waits on the robot's update descriptor beside LCM's; built
+// without it (a body not yet configured has none) it would wake only for LCM traffic or
+// its 40 ms timeout, as `klopfdog body --backend ers7` once did, so it is refused.
+TEST(OnePath, ALoopPacedByTheRobotNeedsTheRobotsDescriptor) {
+  bridge::LcmTransport transport("memq://");
+  const bridge::Channels channels("memq_dog");
+  BallInView body;
+  bridge::BodyLoop::Hooks hooks;
+  hooks.update_waiting = [] { return false; };
+  EXPECT_THROW(bridge::BodyLoop(body, transport, channels, hal::Calibration{}, bridge::Pace::kRobot, hooks),
+               std::invalid_argument);
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  hooks.update_fd = pipe_fds[0];
+  EXPECT_NO_THROW(
+      bridge::BodyLoop(body, transport, channels, hal::Calibration{}, bridge::Pace::kRobot, hooks));
+  hooks.update_waiting = nullptr;
+  EXPECT_THROW(bridge::BodyLoop(body, transport, channels, hal::Calibration{}, bridge::Pace::kRobot, hooks),
+               std::invalid_argument);
+  ::close(pipe_fds[0]);
+  ::close(pipe_fds[1]);
 }
 
 TEST(OnePath, ACommandInTheSamePollAsTheFirstHeartbeatAfterATripIsObeyed) {

@@ -159,8 +159,7 @@ int run_body(const Options& options) {
     bridge::BodyLoop::Hooks hooks;
     hooks.trainer = [&](const lcmt_trainer_command& c) { ers7->annotate(c); };
     hooks.before_step = [&](std::int64_t utime) { ers7->publish_link_health(utime); };
-    hooks.update_waiting = [&dog] { return dog.frame_waiting(); };
-    hooks.update_fd = dog.frame_fd();
+    hooks.update_waiting = [&dog] { return dog.frame_waiting(); };  // the descriptor: once configured, below
     backend.reset(new Backend{
         dog,
         [started] {
@@ -189,6 +188,7 @@ int run_body(const Options& options) {
     if (const hal::Result result = (body.*transition)(); !result.ok())
       throw std::runtime_error("the body did not start: " + result.reason);
   }
+  if (ers7) backend->hooks.update_fd = ers7->body().frame_fd();  // -1 until the body is configured
   cli::stop_on_signals();
   const int code = run_loop(options, *backend, transport);
   if (const hal::Result result = body.shutdown(); !result.ok())

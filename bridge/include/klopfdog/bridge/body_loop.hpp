@@ -43,6 +43,9 @@ class BodyLoop {
     int update_fd = -1;
   };
 
+  // Pace::kRobot without both robot hooks throws std::invalid_argument: without the
+  // descriptor the loop would notice the dog's update only when LCM traffic or its 40 ms
+  // timeout woke it (the round trip's median grew from about 1 ms to 13 ms so).
   BodyLoop(hal::Body& body, Transport& transport, const Channels& channels,
            const hal::Calibration& calibration, Pace pace, Hooks hooks);
 
