@@ -27,8 +27,6 @@ constexpr ServoSpec kLegServo{5.45, 10.0};  // Webots' knee torque, for every le
 constexpr ServoSpec kHeadServo{2.0, 6.0};
 constexpr ServoSpec kSmallServo{0.5, 6.0};
 
-Vec3 add(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-
 dBodyID new_body(DogModel& dog, dWorldID world, Vec3 position, const dMass& mass) {
   dBodyID body = dBodyCreate(world);
   dBodySetPosition(body, position.x, position.y, position.z);

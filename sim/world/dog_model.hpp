@@ -26,6 +26,8 @@ struct ServoSpec {
   double max_speed_rad_s;
 };
 
+inline constexpr Vec3 add(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+
 // Where things sit on the body (torso frame), shared by the builder and the sensors.
 inline constexpr Vec3 kTorsoHalfExtents{0.1, 0.05, 0.04};
 inline constexpr double kShoulderBelowCentre = 0.01;

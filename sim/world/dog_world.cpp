@@ -49,7 +49,6 @@ void init_ode_once() {
 }
 
 Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
-Vec3 plus(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 
 Rotation to_rotation(const dReal* r) {  // ODE's 3x4 padded matrix -> row-major 3x3
   return {r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10]};
@@ -323,7 +322,7 @@ void DogWorld::Impl::place_hand() {
   const double down = detail::kChestIrDownDeg * kPi / 180.0;
   const Vec3 local = {detail::kChestIrInTorso.x + 0.05 * std::cos(down), 0.0,
                       detail::kChestIrInTorso.z - 0.05 * std::sin(down)};
-  const Vec3 centre = body_point(dog.torso, plus(local, dog.torso_centre_in_body));
+  const Vec3 centre = body_point(dog.torso, detail::add(local, dog.torso_centre_in_body));
   dGeomSetPosition(hand, centre.x, centre.y, centre.z);
   dGeomSetRotation(hand, dBodyGetRotation(dog.torso));
 }
@@ -377,13 +376,14 @@ void DogWorld::Impl::refresh_sensors() {
   frame.accelerometer_mps2 = to_vec(in_body);
   velocity_at_frame_start = v;
 
-  frame.camera.position = body_point(dog.head, plus(detail::kNoseInHead, dog.head_centre_in_body));
+  frame.camera.position = body_point(dog.head, detail::add(detail::kNoseInHead, dog.head_centre_in_body));
   frame.camera.forward = body_vector(dog.head, {1, 0, 0});
   frame.camera.up = body_vector(dog.head, {0, 0, 1});
 
   place_hand();
   const double down = detail::kChestIrDownDeg * kPi / 180.0;
-  const Vec3 chest_origin = body_point(dog.torso, plus(detail::kChestIrInTorso, dog.torso_centre_in_body));
+  const Vec3 chest_origin =
+      body_point(dog.torso, detail::add(detail::kChestIrInTorso, dog.torso_centre_in_body));
   const Vec3 chest_direction = body_vector(dog.torso, {std::cos(down), 0, -std::sin(down)});
   const double chest = cast(chest_origin, chest_direction, 2.0, &frame.chest_ir_hit);
   frame.chest_ir_mm = clamp_mm(chest, ers7::kChestIrMinMm, ers7::kChestIrMaxMm);
