@@ -8,9 +8,9 @@ file(GLOB KLOPFDOG_WEB_PAGES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pages
 set(KLOPFDOG_WEB_PAGES_CPP ${CMAKE_CURRENT_BINARY_DIR}/web_pages.cpp)
 add_custom_command(
   OUTPUT ${KLOPFDOG_WEB_PAGES_CPP}
-  COMMAND ${CMAKE_COMMAND} -DPAGES_DIR=${CMAKE_CURRENT_SOURCE_DIR}/pages -DOUT=${KLOPFDOG_WEB_PAGES_CPP}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_pages.cmake
-  DEPENDS ${KLOPFDOG_WEB_PAGES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_pages.cmake
+  COMMAND ${CMAKE_COMMAND} -DPAGES_DIR=${CMAKE_CURRENT_SOURCE_DIR}/pages -DHEAD=${CMAKE_CURRENT_SOURCE_DIR}/page_head.html
+          -DOUT=${KLOPFDOG_WEB_PAGES_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_pages.cmake
+  DEPENDS ${KLOPFDOG_WEB_PAGES} ${CMAKE_CURRENT_SOURCE_DIR}/page_head.html ${CMAKE_CURRENT_SOURCE_DIR}/embed_pages.cmake
   COMMENT "Building the web pages into klopfdog web")
 
 klopfdog_command(web main.cpp web_server.cpp participant_session.cpp dog_watch.cpp invite_book.cpp tar_writer.cpp pages.cpp
