@@ -1,6 +1,8 @@
 #include "klopfdog/bridge/validate.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <string>
 #include <string_view>
 
 #include "klopfdog/core/brain_config.hpp"
@@ -232,13 +234,17 @@ const char* validate(const lcmt_link_health& m) noexcept {
 
 namespace {
 
-void reserve_name(std::string& name) { name.reserve(kNameCapacity); }
+using Fields = std::initializer_list<std::string*>;
 
-// A message of today's schema with every field at its default, before its buffers are sized.
+// A message of today's schema with every field at its default and its strings sized
+// (names for kNameCapacity, texts for kTextCapacity), so that decoding into it does not
+// allocate; the message's own defaults come after.
 template <typename Message>
-void start_fresh(Message& m) {
+void start_fresh(Message& m, Fields names = {}, Fields texts = {}) {
   m = Message{};
   m.schema_version = Message::SCHEMA_VERSION;
+  for (auto* name : names) name->reserve(kNameCapacity);
+  for (auto* text : texts) text->reserve(kTextCapacity);
 }
 
 }  // namespace
@@ -247,47 +253,33 @@ void prepare(lcmt_sensor_frame& m) {
   start_fresh(m);
   m.sample_count = 1;
   for (int i = 0; i < hal::kStimulusCount; ++i) {
-    reserve_name(m.stimulus_names[i]);
+    m.stimulus_names[i].reserve(kNameCapacity);
     m.stimulus_names[i] = hal::kStimulusNames[static_cast<std::size_t>(i)];
   }
 }
 
 void prepare(lcmt_action_command& m) {
-  start_fresh(m);
-  reserve_name(m.action_name);
+  start_fresh(m, {&m.action_name});
   m.action_name = "none";
 }
 
 void prepare(lcmt_action_event& m) {
-  start_fresh(m);
-  reserve_name(m.action_name);
-  reserve_name(m.reason_name);
+  start_fresh(m, {&m.action_name, &m.reason_name});
   m.action_name = "none";
   m.reason_name = actions::block_name(actions::kNotBlocked);
 }
 
-void prepare(lcmt_stimulus_event& m) {
-  start_fresh(m);
-  reserve_name(m.input);
-}
+void prepare(lcmt_stimulus_event& m) { start_fresh(m, {&m.input}); }
 
-void prepare(lcmt_trainer_command& m) {
-  start_fresh(m);
-  reserve_name(m.sensor);
-  m.note.reserve(kTextCapacity);
-}
+void prepare(lcmt_trainer_command& m) { start_fresh(m, {&m.sensor}, {&m.note}); }
 
 void prepare(lcmt_heartbeat& m) {
-  start_fresh(m);
-  reserve_name(m.process);
-  m.text.reserve(kTextCapacity);
+  start_fresh(m, {&m.process}, {&m.text});
   m.last_frame_number = -1;
 }
 
 void prepare(lcmt_brain_state& m) {
-  start_fresh(m);
-  reserve_name(m.model);
-  reserve_name(m.selected_action);
+  start_fresh(m, {&m.model, &m.selected_action});
   // The first message of a shape sizes the arrays; later ones of the same shape
   // (a brain's shape never changes) decode without allocating.
   m.input_names.reserve(core::kMaxInputs);
@@ -299,18 +291,12 @@ void prepare(lcmt_brain_state& m) {
   m.inhibitory.reserve(core::kMaxNeurons);
 }
 
-void prepare(lcmt_brain_select& m) {
-  start_fresh(m);
-  m.set.reserve(kNameCapacity);
-  m.action.reserve(kNameCapacity);
-}
+void prepare(lcmt_brain_select& m) { start_fresh(m, {&m.set, &m.action}); }
 
 void prepare(lcmt_brain_installed& m) {
-  start_fresh(m);
+  start_fresh(m, {&m.set, &m.action}, {&m.reason, &m.config, &m.us});
   m.request = -1;
   m.after_frame_number = -1;
-  for (auto* name : {&m.set, &m.action}) name->reserve(kNameCapacity);
-  for (auto* text : {&m.reason, &m.config, &m.us}) text->reserve(kTextCapacity);
 }
 
 void prepare(lcmt_sensor_sample& m) { m = lcmt_sensor_sample{}; }
@@ -328,15 +314,12 @@ const char* validate(const lcmt_camera_image& m) noexcept {
 }
 
 void prepare(lcmt_camera_image& m) {
-  start_fresh(m);
-  m.format.reserve(kNameCapacity);
+  start_fresh(m, {&m.format});
   m.data.reserve(kCameraImageMaxBytes);
 }
 
 void prepare(lcmt_link_health& m) {
-  start_fresh(m);
-  m.robot.reserve(kTextCapacity);
-  m.text.reserve(kTextCapacity);
+  start_fresh(m, {}, {&m.robot, &m.text});
   m.round_trip_ms = -1.0;
   m.round_trip_mean_ms = -1.0;
   m.battery_percent = -1;
