@@ -16,9 +16,7 @@ struct SimBody::Parts {
       : motion(config.initial_motion),
         executor(motion, config.timing),
         world(world_config),
-        detector(vision::BallColourRange{config.calibration.ball.cr_min, config.calibration.ball.cr_max,
-                                         config.calibration.ball.cb_min, config.calibration.ball.cb_max,
-                                         config.calibration.ball.min_pixels}) {}
+        detector(config.calibration.ball.colour) {}
   motion::MotionGenerator motion;
   actions::ActionExecutor executor;
   DogWorld world;

@@ -93,7 +93,7 @@ TEST(Calibration, ShippedSimulatorFileLoads) {
   EXPECT_EQ(c.robot, "sim-ers7");
   EXPECT_EQ(c.back_middle.on, 14);
   EXPECT_EQ(c.back_middle.off, 10);
-  EXPECT_EQ(c.ball.cr_min, 150);
+  EXPECT_EQ(c.ball.colour.cr_min, 150);
 }
 
 TEST(Calibration, BadFilesNameLineAndKey) {

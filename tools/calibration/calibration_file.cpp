@@ -99,12 +99,12 @@ void read_ball_section(const Reader& reader, const YAML::Node& node, Calibration
                  [&](const std::string& name, const YAML::Node& at, const YAML::Node& value) {
                    const auto key = "ball." + name;
                    if (name == "cr") {
-                     read_range(reader, value, key, c.ball.cr_min, c.ball.cr_max);
+                     read_range(reader, value, key, c.ball.colour.cr_min, c.ball.colour.cr_max);
                    } else if (name == "cb") {
-                     read_range(reader, value, key, c.ball.cb_min, c.ball.cb_max);
+                     read_range(reader, value, key, c.ball.colour.cb_min, c.ball.colour.cb_max);
                    } else if (name == "min_pixels") {
-                     c.ball.min_pixels = reader.number<int>(value, key);
-                     if (c.ball.min_pixels < 1) reader.fail(value, key, "must be at least 1");
+                     c.ball.colour.min_pixels = reader.number<int>(value, key);
+                     if (c.ball.colour.min_pixels < 1) reader.fail(value, key, "must be at least 1");
                    } else if (name == "min_area") {
                      c.ball.min_area = reader.number<double>(value, key);
                      if (!(c.ball.min_area >= 0.0 && c.ball.min_area < 1.0))

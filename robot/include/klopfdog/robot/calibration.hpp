@@ -17,10 +17,22 @@ struct TouchThreshold {
   int off;  // raw below this turns it off again; off <= on
 };
 
+// A box in YCrCb chroma that the ball's pixels fall in, and the smallest blob that is
+// a ball: what the ball detector (vision.hpp) looks for, one type for the calibration
+// and the detector. The default is the colour channel 0 of Sony's BallTrackingHead7
+// sample for the ERS-7 (Cr 150..230, Cb 120..190), in OpenCV's 8-bit YCrCb (128 = no chroma).
+struct BallColourRange {
+  int cr_min = 150;
+  int cr_max = 230;
+  int cb_min = 120;
+  int cb_max = 190;
+  int min_pixels = 12;  // a smaller blob is noise, not a ball (about a 4x4 px disc at 208x160)
+
+  bool operator==(const BallColourRange&) const = default;
+};
+
 struct BallCalibration {
-  int cr_min = 150, cr_max = 230;  // YCrCb chroma box of the ball's colour (8-bit, 128 = grey)
-  int cb_min = 120, cb_max = 190;
-  int min_pixels = 12;    // the detector ignores smaller blobs
+  BallColourRange colour;
   double min_area = 0.0;  // the ball stimulus needs at least this fraction of the image
 };
 

@@ -7,22 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "klopfdog/robot/calibration.hpp"
 #include "klopfdog/robot/hal.hpp"
 
 namespace klopfdog::vision {
 
-// A box in YCrCb chroma that the ball's pixels fall in. The default is the colour
-// channel 0 of Sony's BallTrackingHead7 sample for the ERS-7 (Cr 150..230,
-// Cb 120..190), in OpenCV's 8-bit YCrCb (128 = no chroma).
-struct BallColourRange {
-  int cr_min = 150;
-  int cr_max = 230;
-  int cb_min = 120;
-  int cb_max = 190;
-  int min_pixels = 12;  // a smaller blob is noise, not a ball (about a 4x4 px disc at 208x160)
-
-  bool operator==(const BallColourRange&) const = default;
-};
+// The range the detector looks for is the robot's calibrated one (calibration.hpp).
+using BallColourRange = hal::BallColourRange;
 
 // Normalised coordinates: x right and y down, both in [0, 1], with (0, 0) the top-left
 // corner of the image and (1, 1) the bottom-right one; a pixel centre (u, v) maps to
