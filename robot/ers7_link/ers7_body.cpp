@@ -154,11 +154,20 @@ struct Ers7Body::Link {
   bool connect_socket();
   void serve();
   void close_socket() {
+    std::lock_guard lock(session_mutex);
     if (fd >= 0) ::close(fd);
     fd = -1;
+    commands_at_once = false;
   }
   void go_down(const char* why);
+  // Seals a frame with the session (seal(out) gives its size) and sends it whole.
+  template <class Seal>
+  bool seal_and_send(Seal seal) {
+    std::lock_guard lock(session_mutex);
+    return send_bytes(out, seal(out));
+  }
   bool send_bytes(const Frame& frame, int size);
+  bool send_command_at_once();
   bool read_input();
   void take_frames();
   void on_frame(const FrameView& view);
@@ -191,7 +200,14 @@ struct Ers7Body::Link {
   }
 
   Ers7BodyConfig config;
-  OpenSslMac mac;
+  // The robot's own HMAC-SHA-256 (robot/protocol/sha256.hpp), which allocates nothing,
+  // so the caller's real-time thread can seal a command; test/ers7/test_crypto.cpp
+  // checks it against OpenSSL's.
+  protocol::BuiltinMac mac;
+  // The session (its sequence numbers and replay window) and every write to the socket,
+  // from the network thread or from the caller sending a command at once. Held for one
+  // seal and one send; the caller only ever tries it.
+  std::mutex session_mutex;
   PcSession session;
   std::atomic<bool> running{false};
   int wake_fd = -1;
@@ -207,6 +223,9 @@ struct Ers7Body::Link {
   std::uint32_t answers_frame = 0;
   std::uint32_t last_frame_read = 0;
   LinkHealth health;
+  Frame command_out{};                         // the caller's sealed command (under session_mutex)
+  bool commands_at_once = false;               // the session is up on this socket (under session_mutex)
+  std::atomic<bool> command_cut_short{false};  // the caller wrote part of a command: resynchronise
 
   // The network thread's own.
   enum class Stage { kAwaitChallenge, kAwaitWelcome, kUp } stage = Stage::kAwaitChallenge;
@@ -249,7 +268,10 @@ bool Ers7Body::Link::connect_socket() {
     go_down("cannot resolve the robot's address");
     return false;
   }
-  fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  {
+    std::lock_guard lock(session_mutex);
+    fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  }
   const int rc = fd < 0 ? -1 : ::connect(fd, found->ai_addr, found->ai_addrlen);
   freeaddrinfo(found);
   if (fd < 0 || (rc != 0 && errno != EINPROGRESS)) {
@@ -307,7 +329,7 @@ void Ers7Body::Link::serve() {
   const auto start = Clock::now();
   handshake_deadline = start + kHandshakeTimeout;
   last_heard = start;
-  if (!send_bytes(out, session.hello(out, config.camera_fps, config.camera_scale))) {
+  if (!seal_and_send([&](Frame& f) { return session.hello(f, config.camera_fps, config.camera_scale); })) {
     go_down("cannot send the hello");
     return;
   }
@@ -318,6 +340,7 @@ void Ers7Body::Link::serve() {
       std::uint64_t count = 0;
       [[maybe_unused]] const auto got = ::read(wake_fd, &count, sizeof count);
     }
+    if (command_cut_short.exchange(false)) return go_down("a command went out only in part");
     if ((p[0].revents & (POLLIN | POLLHUP | POLLERR)) && !read_input()) return;
     take_frames();
     if (fd < 0) return;
@@ -372,15 +395,24 @@ void Ers7Body::Link::take_frames() {
 
 void Ers7Body::Link::on_frame(const FrameView& view) {
   if (stage == Stage::kAwaitChallenge && view.type == kChallenge) {
-    const int size = session.answer_challenge(view, out);
-    if (size == 0) return go_down("the robot failed the handshake: wrong key?");
-    if (!send_bytes(out, size)) return go_down("cannot send the response");
+    bool answered = true;
+    const bool sent = seal_and_send([&](Frame& f) {
+      const int size = session.answer_challenge(view, f);
+      answered = size > 0;
+      return size;
+    });
+    if (!answered) return go_down("the robot failed the handshake: wrong key?");
+    if (!sent) return go_down("cannot send the response");
     stage = Stage::kAwaitWelcome;
     return;
   }
   if (stage == Stage::kAwaitWelcome && view.type == kWelcome) {
     Welcome welcome{};
-    if (!session.accept_welcome(view, welcome)) return go_down("the robot's welcome is not authentic");
+    {
+      std::lock_guard lock(session_mutex);
+      commands_at_once = session.accept_welcome(view, welcome);
+    }
+    if (!commands_at_once) return go_down("the robot's welcome is not authentic");
     stage = Stage::kUp;
     last_robot_sequence = view.sequence;
     last_heard = Clock::now();
@@ -404,7 +436,11 @@ void Ers7Body::Link::on_frame(const FrameView& view) {
 }
 
 void Ers7Body::Link::on_session_frame(const FrameView& view) {
-  const Verdict verdict = session.open(view);
+  Verdict verdict;
+  {
+    std::lock_guard lock(session_mutex);
+    verdict = session.open(view);
+  }
   if (verdict != Verdict::kAccepted) {
     std::lock_guard lock(mutex);
     ++(verdict == Verdict::kReplayed ? health.rejected_replayed : health.rejected_unauthenticated);
@@ -481,6 +517,38 @@ void Ers7Body::Link::detect_ball() {
   image_received = 0;
 }
 
+// The pending command, sealed and sent by the caller's thread; false when it is left to
+// the network thread (still pending, or taken by it meanwhile).
+bool Ers7Body::Link::send_command_at_once() {
+  std::unique_lock session_lock(session_mutex, std::try_to_lock);
+  if (!session_lock.owns_lock() || !commands_at_once || fd < 0) return false;
+  pollfd p{fd, POLLOUT, 0};
+  if (::poll(&p, 1, 0) != 1 || !(p.revents & POLLOUT)) return false;  // room for a whole command
+  Command command{};
+  {
+    std::lock_guard lock(mutex);
+    if (!command_pending) return true;  // the network thread has it
+    command.command.kind = openr::kCommandAction;
+    command.command.action = pending_action;
+    command.answers_frame = answers_frame;
+    command_pending = false;
+  }
+  const int size = session.seal_command(command, command_out);
+  const ssize_t n =
+      ::send(fd, command_out.data(), static_cast<std::size_t>(size), MSG_DONTWAIT | MSG_NOSIGNAL);
+  std::lock_guard lock(mutex);
+  if (n == size) {
+    health.bytes_sent += size;
+    ++health.commands_sent_at_once;
+    return true;
+  }
+  // Not sent: the network thread sends it (the sequence number it used is skipped). Only
+  // part of it (never seen with room for it): the stream is broken, the session starts again.
+  if (n <= 0) command_pending = true;
+  if (n > 0) command_cut_short = true;
+  return false;
+}
+
 void Ers7Body::Link::send_due(Clock::time_point now) {
   Command command{};
   bool have_command = false;
@@ -492,13 +560,15 @@ void Ers7Body::Link::send_due(Clock::time_point now) {
       command.answers_frame = answers_frame;
       command_pending = false;
       have_command = true;
+      ++health.commands_sent_later;
     }
   }
-  if (have_command && !send_bytes(out, session.seal_command(command, out)))
+  if (have_command && !seal_and_send([&](Frame& f) { return session.seal_command(command, f); }))
     return go_down("cannot send a command");
   if (now >= next_heartbeat) {
     next_heartbeat = now + kHeartbeatEvery;
-    if (!send_bytes(out, session.seal_heartbeat({now_us()}, out))) return go_down("cannot send a heartbeat");
+    if (!seal_and_send([&](Frame& f) { return session.seal_heartbeat({now_us()}, f); }))
+      return go_down("cannot send a heartbeat");
   }
 }
 
@@ -575,6 +645,10 @@ bool Ers7Body::read_update(hal::SensorUpdate& frame) noexcept {
   return true;
 }
 
+// The command goes out from this thread when it can, without waking the network thread:
+// on a busy machine that wake-up is one more chance to wait for a core (docs/protocol.md,
+// the round trip). When the session is busy (a camera chunk being opened, a heartbeat
+// being sent) or the socket full, the network thread sends it as before.
 void Ers7Body::command(actions::Action action) noexcept {
   if (!link_) return;
   {
@@ -583,7 +657,7 @@ void Ers7Body::command(actions::Action action) noexcept {
     link_->pending_action = action;
     link_->answers_frame = link_->last_frame_read;
   }
-  link_->wake();
+  if (!link_->send_command_at_once()) link_->wake();
 }
 
 bool Ers7Body::poll_event(actions::ActionEvent& event) noexcept {

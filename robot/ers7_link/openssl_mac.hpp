@@ -1,6 +1,7 @@
-// The PC's HMAC-SHA-256 for the wire protocol, from OpenSSL (EVP_MAC), and its random
-// nonces. One OpenSslMac serves one thread (the link's), since it reuses one context. The robot computes the
-// same with its own C++98 code (robot/protocol/sha256.hpp); test/ers7/test_crypto.cpp checks that both agree.
+// The PC's random nonces, from OpenSSL, and OpenSSL's HMAC-SHA-256 (EVP_MAC), against
+// which test/ers7/test_crypto.cpp checks the robot's own C++98 code (robot/protocol/sha256.hpp).
+// The link itself seals with the robot's code, which allocates nothing (ers7_body.cpp).
+// One OpenSslMac serves one thread, since it reuses one context.
 #pragma once
 
 #include <cstdint>

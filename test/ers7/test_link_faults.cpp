@@ -34,6 +34,7 @@ struct Controller {
   ers7_link::Ers7Body& body;
   long frames = 0;
   long ball_frames = 0;
+  long commands = 0;
   hal::SensorUpdate last;
 
   void run(std::chrono::milliseconds how_long, actions::Action action) {
@@ -47,6 +48,7 @@ struct Controller {
       }
       if (action != actions::kNone && Clock::now() >= next_command) {
         body.command(action);
+        ++commands;
         next_command += 96ms;
       }
     }
@@ -112,7 +114,13 @@ TEST(Ers7Link, TheBackendDrivesTheDogAndSeesTheBallAtTheDefaultCameraSetting) {
 
   controller.run(1500ms, actions::kForward);
   EXPECT_TRUE(dog.with(walking)) << "the dog walks on the PC's command";
-  EXPECT_GT(body.link_health().round_trip_ms, 0.0);
+  const auto after = body.link_health();
+  EXPECT_GT(after.round_trip_ms, 0.0);
+  // Each command went out once: from the caller's thread, or, when the session was busy
+  // with a camera chunk or a heartbeat, from the network thread.
+  EXPECT_GE(controller.commands, 14);
+  EXPECT_EQ(after.commands_sent_at_once + after.commands_sent_later, controller.commands);
+  EXPECT_GE(after.commands_sent_at_once, 1) << "the caller sends a command itself when the session is free";
 }
 
 // The robot's battery and temperature, set on the stand-in, reach the PC's link

@@ -97,6 +97,7 @@ TEST(Ers7LinkNoAllocation, TheBackendsFramePathAllocatesNothingOnTheBodysThread)
   run(std::chrono::milliseconds(1500));  // the link up, every buffer used once
   ASSERT_EQ(body.link_health().state, ers7_link::LinkState::kUp);
   const long frames_before = frames;
+  const long long sent_before = body.link_health().commands_sent_at_once;
   test::ThreadAllocationScope on_this_thread;
   test::AllocationScope everywhere;
   run(std::chrono::seconds(5));
@@ -104,9 +105,11 @@ TEST(Ers7LinkNoAllocation, TheBackendsFramePathAllocatesNothingOnTheBodysThread)
   EXPECT_EQ(mine, 0) << (test::counts_malloc() ? "malloc and new" : "operator new")
                      << " counted on the body's thread";
   EXPECT_GE(frames - frames_before, 140) << "a frame every 32 ms";
+  EXPECT_GE(body.link_health().commands_sent_at_once - sent_before, 10)
+      << "commands sealed and sent on this thread (the HMAC included) were among what was counted";
   std::printf(
       "5 s of the ers7 backend: %ld frames, %ld allocations on the body's thread, %ld on the others "
-      "(the link's OpenSSL MACs and the emulated dog), %.1f per frame\n",
+      "(the link's network thread and the emulated dog), %.1f per frame\n",
       frames - frames_before, mine, all - mine,
       static_cast<double>(all - mine) / static_cast<double>(frames - frames_before));
 }

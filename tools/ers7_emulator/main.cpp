@@ -309,8 +309,9 @@ std::vector<double> run_cycles(const Options& o, openr_host::Runtime& runtime, s
     runtime.cycle();
     if (views != nullptr) views->update(world, port);
     next += period;
-    // Serve the network while waiting for the next cycle.
-    for (auto left = next - Clock::now(); left > std::chrono::milliseconds(1); left = next - Clock::now()) {
+    // Serve the network while waiting for the next cycle; the last 1-2 ms are slept, not
+    // polled with a zero timeout (which spun a core through them every cycle).
+    for (auto left = next - Clock::now(); left > std::chrono::milliseconds(2); left = next - Clock::now()) {
       runtime.poll_network(
           static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(left).count()) - 1);
     }

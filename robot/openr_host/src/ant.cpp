@@ -13,6 +13,7 @@
 #include <ant.h>
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -152,11 +153,20 @@ void reply(Impl& i, PendingOp& op) {
 // The IP stack runs beside the objects, not after them: a send's bytes leave as soon as
 // it is sent, not when the object's 32 ms cycle (and the simulator's work in it) is over.
 // Its reply still comes from poll_network, as the stack's message would.
+//
+// The dog is a computer of its own; here it shares the PC's cores. The thread its bytes
+// wake (the PC's reader) is queued on this core, behind the rest of the cycle (the
+// camera's image, the objects' Ready): 0.5 ms on average and over 2 ms at times, unless
+// an idle core's tick takes it first (docs/protocol.md, the round trip). So once bytes
+// are out the emulator yields the core, as the dog's own CPU would never have held it.
 void start_send(PendingOp& op) {
   auto* base = reinterpret_cast<TCPEndpointBaseMsg*>(op.message);
   if (base->dstOperation != TCPEndpoint_Operation_Send) return;
   const Endpoint* e = endpoint_of(base->dstModule);
-  if (e != nullptr && e->connection_fd >= 0) write_some(op, *e);
+  if (e == nullptr || e->connection_fd < 0) return;
+  const int before = op.sent;
+  write_some(op, *e);
+  if (op.sent > before) sched_yield();
 }
 
 void close_endpoints(Impl& i) {

@@ -73,6 +73,9 @@ struct LinkHealth {
   long long robot_rejected = 0;  // the robot's own count, from its pongs and health
   long long bytes_received = 0;
   long long bytes_sent = 0;
+  // Action commands sent by the caller's thread in command(), and those it left to the
+  // network thread (session or socket busy at that moment).
+  long long commands_sent_at_once = 0, commands_sent_later = 0;
   int camera_width = 0, camera_height = 0, camera_fps = 0;
   std::string last_problem;  // why the link last went down, or ""
   // The robot's own health report, kept whole as it came (sent every 256 ms and on every
