@@ -22,18 +22,9 @@ struct _OObserverInfo {
   size_t q_size;
   ObjcommVersion version;
 
-  _OObserverInfo()
-      : id(),
-        d_skip(0),
-        d_min(0),
-        d_max(0),
-        ready_flag(0),
-        n_notify(0),
-        n_data(0),
-        skip_counter(0),
-        queue(0),
-        q_size(0),
-        version(objcommVERSION_UNDEF) {}
+  /* No observer yet: the state of a new one is said once, in the constructor below
+   * (C++98 has no delegating constructors). */
+  _OObserverInfo() { *this = _OObserverInfo(ObserverID(), 0, 0, 0, objcommVERSION_UNDEF); }
   _OObserverInfo(ObserverID i, size_t skip, size_t min, size_t max, ObjcommVersion v)
       : id(i),
         d_skip(skip),
