@@ -37,6 +37,11 @@ target_link_libraries(bench_round_trip PRIVATE klopfdog_ers7_link)
 target_compile_definitions(bench_round_trip PRIVATE KLOPFDOG_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 add_dependencies(bench_round_trip klopfdog-brain klopfdog-body klopfdog-ers7-emulator)
 set_tests_properties(bench_round_trip.smoke PROPERTIES FIXTURES_REQUIRED multicast_route LABELS "benchmark;ers7;body")
+# The same chain with a SCHED_IDLE spinner on each core (--keep-cores-awake, docs/protocol.md).
+add_test(NAME bench_round_trip.smoke_cores_awake
+         COMMAND bench_round_trip --keep-cores-awake --seconds 3 --benchmark_filter=Full --benchmark_min_time=0.01)
+set_tests_properties(bench_round_trip.smoke_cores_awake PROPERTIES FIXTURES_REQUIRED multicast_route
+                                                                   LABELS "benchmark;ers7;body")
 
 # Not a google benchmark: a whole study's rate and its time split (docs/study.md#throughput).
 add_executable(bench_study_throughput bench_study_throughput.cpp)

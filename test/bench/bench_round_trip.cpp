@@ -12,12 +12,20 @@
 //
 //   bench_round_trip --seconds S   each benchmark runs the chain for S seconds of the
 //     emulator (default 5: a smoke run; the figure wants 300 or more: thousands of commands)
+//   --keep-cores-awake   a spinning thread of the lowest priority (SCHED_IDLE) on each core
+//     for the run: any other thread takes its core at once, so it costs the chain nothing,
+//     but no core halts. On a virtual machine, a thread woken on a halted virtual CPU waits
+//     until the host runs that CPU again (0.5-4 ms at times here); on bare metal the same
+//     is done by holding /dev/cpu_dma_latency at 0, as cyclictest does. docs/protocol.md.
 #include <benchmark/benchmark.h>
+#include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <climits>
@@ -42,6 +50,7 @@ using namespace klopfdog;
 using Clock = std::chrono::steady_clock;
 
 double g_seconds = 5.0;
+bool g_keep_cores_awake = false;
 bool g_failed = false;  // a benchmark could not measure: the run fails (a test must be able to)
 
 void fail(benchmark::State& state, const char* why) {
@@ -200,6 +209,39 @@ class Emulator {
   int port_ = -1;
 };
 
+// With --keep-cores-awake: one SCHED_IDLE spinner pinned to each core while it lives.
+class CoresKeptAwake {
+ public:
+  CoresKeptAwake() {
+    if (!g_keep_cores_awake) return;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    for (unsigned core = 0; core < cores; ++core) {
+      spinners_.emplace_back([this, core] {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(core, &set);
+        const sched_param lowest{};
+        if (pthread_setaffinity_np(pthread_self(), sizeof set, &set) != 0 ||
+            pthread_setschedparam(pthread_self(), SCHED_IDLE, &lowest) != 0) {
+          failed_ = true;
+          return;
+        }
+        while (!stop_.load(std::memory_order_relaxed)) {
+        }
+      });
+    }
+  }
+  ~CoresKeptAwake() {
+    stop_ = true;
+    for (auto& spinner : spinners_) spinner.join();
+  }
+  bool failed() const { return failed_; }
+
+ private:
+  std::atomic<bool> stop_{false}, failed_{false};
+  std::vector<std::thread> spinners_;
+};
+
 // An LCM URL of this run's own, so that concurrent runs (other benchmarks, tests) do not mix.
 std::string own_lcm_url() {
   return "udpm://239.255.76.67:" + std::to_string(7800 + ::getpid() % 150) + "?ttl=0";
@@ -208,6 +250,7 @@ std::string own_lcm_url() {
 void BM_FullChainRoundTrip(benchmark::State& state) {
   for (auto _ : state) {
     const double load_before = load_average();
+    const CoresKeptAwake awake;
     const KeyFile key;
     Emulator emulator(key);
     if (emulator.port() < 0) return fail(state, "the emulator did not listen");
@@ -217,7 +260,11 @@ void BM_FullChainRoundTrip(benchmark::State& state) {
     Process body({own_directory() + "/klopfdog-body", "--backend", "ers7", "--robot",
                   "127.0.0.1:" + std::to_string(emulator.port()), "--key-file", key.path, "--lcm-url", url});
     if (!brain.started() || !body.started()) return fail(state, "cannot start the brain or the body");
-    emulator.report(state, "full chain (dog, body, brain)", load_before);
+    emulator.report(state,
+                    g_keep_cores_awake ? "full chain (dog, body, brain), cores kept awake"
+                                       : "full chain (dog, body, brain)",
+                    load_before);
+    if (awake.failed()) return fail(state, "cannot keep the cores awake (SCHED_IDLE on each core refused)");
   }
 }
 BENCHMARK(BM_FullChainRoundTrip)->Iterations(1)->Unit(benchmark::kSecond);
@@ -225,6 +272,7 @@ BENCHMARK(BM_FullChainRoundTrip)->Iterations(1)->Unit(benchmark::kSecond);
 void BM_RawLinkRoundTrip(benchmark::State& state) {
   for (auto _ : state) {
     const double load_before = load_average();
+    const CoresKeptAwake awake;
     const KeyFile key;
     Emulator emulator(key);
     if (emulator.port() < 0) return fail(state, "the emulator did not listen");
@@ -246,9 +294,12 @@ void BM_RawLinkRoundTrip(benchmark::State& state) {
         }
       }
     });
-    emulator.report(state, "raw link (dog, Ers7Body)", load_before);
+    emulator.report(
+        state, g_keep_cores_awake ? "raw link (dog, Ers7Body), cores kept awake" : "raw link (dog, Ers7Body)",
+        load_before);
     running = false;
     pc.join();
+    if (awake.failed()) return fail(state, "cannot keep the cores awake (SCHED_IDLE on each core refused)");
     if (const hal::Result result = body.shutdown(); !result.ok()) return fail(state, result.reason.c_str());
   }
 }
@@ -265,6 +316,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_round_trip: --seconds must be from 2 to 86400\n");
         return 2;
       }
+      continue;
+    }
+    if (std::strcmp(argv[i], "--keep-cores-awake") == 0) {
+      g_keep_cores_awake = true;
       continue;
     }
     rest.push_back(argv[i]);
