@@ -167,6 +167,7 @@ struct Ers7Body::Link {
     return send_bytes(out, seal(out));
   }
   bool send_bytes(const Frame& frame, int size);
+  bool take_pending_command(Command& command);
   bool send_command_at_once();
   bool read_input();
   void take_frames();
@@ -517,8 +518,19 @@ void Ers7Body::Link::detect_ball() {
   image_received = 0;
 }
 
-// The pending command, sealed and sent by the caller's thread; false when it is left to
-// the network thread (still pending, or taken by it meanwhile).
+// The pending command, if there is one, for whichever thread sends it (under `mutex`).
+bool Ers7Body::Link::take_pending_command(Command& command) {
+  if (!command_pending) return false;
+  command.command.kind = openr::kCommandAction;
+  command.command.action = pending_action;
+  command.answers_frame = answers_frame;
+  command_pending = false;
+  return true;
+}
+
+// The pending command, sealed and sent by the caller's thread. False when the network
+// thread must be woken to send it; true when it went out, or the network thread had
+// already taken it.
 bool Ers7Body::Link::send_command_at_once() {
   std::unique_lock session_lock(session_mutex, std::try_to_lock);
   if (!session_lock.owns_lock() || !commands_at_once || fd < 0) return false;
@@ -527,11 +539,7 @@ bool Ers7Body::Link::send_command_at_once() {
   Command command{};
   {
     std::lock_guard lock(mutex);
-    if (!command_pending) return true;  // the network thread has it
-    command.command.kind = openr::kCommandAction;
-    command.command.action = pending_action;
-    command.answers_frame = answers_frame;
-    command_pending = false;
+    if (!take_pending_command(command)) return true;  // the network thread has it
   }
   const int size = session.seal_command(command, command_out);
   const ssize_t n =
@@ -554,14 +562,8 @@ void Ers7Body::Link::send_due(Clock::time_point now) {
   bool have_command = false;
   {
     std::lock_guard lock(mutex);
-    if (command_pending) {
-      command.command.kind = openr::kCommandAction;
-      command.command.action = pending_action;
-      command.answers_frame = answers_frame;
-      command_pending = false;
-      have_command = true;
-      ++health.commands_sent_later;
-    }
+    have_command = take_pending_command(command);
+    health.commands_sent_later += have_command;
   }
   if (have_command && !seal_and_send([&](Frame& f) { return session.seal_command(command, f); }))
     return go_down("cannot send a command");
