@@ -25,7 +25,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <climits>
@@ -214,8 +213,14 @@ class CoresKeptAwake {
  public:
   CoresKeptAwake() {
     if (!g_keep_cores_awake) return;
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    for (unsigned core = 0; core < cores; ++core) {
+    // The cores this process may run on, which need not be 0..N-1 (a container's cpuset).
+    cpu_set_t allowed;
+    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) {
+      failed_ = true;
+      return;
+    }
+    for (int core = 0; core < CPU_SETSIZE; ++core) {
+      if (!CPU_ISSET(core, &allowed)) continue;
       spinners_.emplace_back([this, core] {
         cpu_set_t set;
         CPU_ZERO(&set);
