@@ -159,18 +159,7 @@ void SimBody::step_frame(hal::SensorSample& sample) noexcept {
   const std::int64_t start = now_ns();
   parts_->world.step_frame();
   parts_->costs.physics_ns += now_ns() - start;
-  const WorldSample& s = parts_->world.sensors();
-  sample.joint_angles_rad = s.joint_angles_rad;
-  sample.accelerometer_mps2 = {s.accelerometer_mps2.x, s.accelerometer_mps2.y, s.accelerometer_mps2.z};
-  sample.paw_contact = s.paw_contact;
-  sample.head_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kHead)];
-  sample.back_front_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kBackFront)];
-  sample.back_middle_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kBackMiddle)];
-  sample.back_rear_touch = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kBackRear)];
-  sample.chin = s.touch_raw[static_cast<std::size_t>(hal::TouchSensor::kChin)] > 0;
-  sample.chest_distance_m = s.chest_ir_mm / 1000.0;
-  sample.head_near_distance_m = s.head_near_ir_mm / 1000.0;
-  sample.head_far_distance_m = s.head_far_ir_mm / 1000.0;
+  sample = parts_->world.sensors().reading;
 }
 
 // The camera runs at its own rate; between its frames the last sighting holds.

@@ -16,21 +16,20 @@ using openr_host::SensorChannel;
 std::int32_t micro(double x) { return static_cast<std::int32_t>(std::lround(x * 1e6)); }
 
 // A sensor channel's value in OPEN-R's units.
-std::int32_t channel_value(const WorldSample& s, SensorChannel channel) {
-  const auto touch = [&](hal::TouchSensor t) { return s.touch_raw[static_cast<std::size_t>(t)]; };
+std::int32_t channel_value(const hal::SensorSample& s, SensorChannel channel) {
   switch (channel) {
-    case SensorChannel::kAccelForward: return micro(s.accelerometer_mps2.x);
-    case SensorChannel::kAccelLeft: return micro(s.accelerometer_mps2.y);
-    case SensorChannel::kAccelUp: return micro(s.accelerometer_mps2.z);
-    case SensorChannel::kChestIr: return micro(s.chest_ir_mm / 1000.0);
-    case SensorChannel::kHeadTouch: return touch(hal::TouchSensor::kHead);
-    case SensorChannel::kBackFrontTouch: return touch(hal::TouchSensor::kBackFront);
-    case SensorChannel::kBackMiddleTouch: return touch(hal::TouchSensor::kBackMiddle);
-    case SensorChannel::kBackRearTouch: return touch(hal::TouchSensor::kBackRear);
-    case SensorChannel::kChin: return touch(hal::TouchSensor::kChin) > 0 ? 1 : 0;
+    case SensorChannel::kAccelForward: return micro(s.accelerometer_mps2[0]);
+    case SensorChannel::kAccelLeft: return micro(s.accelerometer_mps2[1]);
+    case SensorChannel::kAccelUp: return micro(s.accelerometer_mps2[2]);
+    case SensorChannel::kChestIr: return micro(s.chest_distance_m);
+    case SensorChannel::kHeadTouch: return s.head_touch;
+    case SensorChannel::kBackFrontTouch: return s.back_front_touch;
+    case SensorChannel::kBackMiddleTouch: return s.back_middle_touch;
+    case SensorChannel::kBackRearTouch: return s.back_rear_touch;
+    case SensorChannel::kChin: return s.chin ? 1 : 0;
     case SensorChannel::kWirelessSwitch: return 0;  // oswitchOFF
-    case SensorChannel::kHeadNearIr: return micro(s.head_near_ir_mm / 1000.0);
-    case SensorChannel::kHeadFarIr: return micro(s.head_far_ir_mm / 1000.0);
+    case SensorChannel::kHeadNearIr: return micro(s.head_near_distance_m);
+    case SensorChannel::kHeadFarIr: return micro(s.head_far_distance_m);
     case SensorChannel::kPawLeftFront:
     case SensorChannel::kPawRightFront:
     case SensorChannel::kPawLeftBack:
@@ -46,7 +45,7 @@ std::int32_t channel_value(const WorldSample& s, SensorChannel channel) {
 }  // namespace
 
 SimRobotComm::SimRobotComm(DogWorld& world, SimRobotCommConfig config)
-    : world_(&world), config_(config), targets_(world.sensors().joint_angles_rad) {
+    : world_(&world), config_(config), targets_(world.sensors().reading.joint_angles_rad) {
   if (config_.camera) {
     camera_ = std::make_unique<CameraRenderer>();
     ycrcb_.create(camera_->size(), CV_8UC3);
@@ -80,7 +79,7 @@ void SimRobotComm::play_frame(const openr_host::EffectorFrame& frame, const open
 }
 
 void SimRobotComm::write_sample(OSensorFrameVectorData& sensors, int sample) const {
-  const WorldSample& s = world_->sensors();
+  const hal::SensorSample& s = world_->sensors().reading;
   for (int i = 0; i < static_cast<int>(sensors.vectorInfo.numData); ++i) {
     const openr_host::PrimitiveInfo* info = openr_host::primitive_info(sensors.GetInfo(i)->primitiveID);
     if (info == nullptr) continue;

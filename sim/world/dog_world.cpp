@@ -75,8 +75,9 @@ std::uint64_t next_random(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-double clamp_mm(double metres, double low_mm, double high_mm) {
-  return std::clamp(metres * 1000.0, low_mm, high_mm);
+// What an IR sensor with the range [low_mm, high_mm] reads for a hit `metres` away, in metres.
+double ir_distance_m(double metres, double low_mm, double high_mm) {
+  return std::clamp(metres * 1000.0, low_mm, high_mm) / 1000.0;
 }
 
 }  // namespace
@@ -354,8 +355,9 @@ int DogWorld::Impl::touch_value(bool is_pressed) {
 void DogWorld::Impl::refresh_sensors() {
   frame.time_s = time;
   frame.frame_number = frame_number;
-  for (int j = 0; j < ers7::kJointCount; ++j) frame.joint_angles_rad[j] = detail::servo_angle(dog, j);
-  frame.paw_contact = paw_touching;
+  hal::SensorSample& reading = frame.reading;
+  for (int j = 0; j < ers7::kJointCount; ++j) reading.joint_angles_rad[j] = detail::servo_angle(dog, j);
+  reading.paw_contact = paw_touching;
   for (int leg = 0; leg < ers7::kLegCount; ++leg)
     frame.paw_positions[leg] = to_vec(dGeomGetPosition(dog.paws[leg]));
 
@@ -373,7 +375,7 @@ void DogWorld::Impl::refresh_sensors() {
                             (v.z - velocity_at_frame_start.z) / kFrameS + kGravity};
   dVector3 in_body;
   dBodyVectorFromWorld(dog.torso, specific_force.x, specific_force.y, specific_force.z, in_body);
-  frame.accelerometer_mps2 = to_vec(in_body);
+  reading.accelerometer_mps2 = {in_body[0], in_body[1], in_body[2]};
   velocity_at_frame_start = v;
 
   frame.camera.position = body_point(dog.head, detail::add(detail::kNoseInHead, dog.head_centre_in_body));
@@ -386,13 +388,15 @@ void DogWorld::Impl::refresh_sensors() {
       body_point(dog.torso, detail::add(detail::kChestIrInTorso, dog.torso_centre_in_body));
   const Vec3 chest_direction = body_vector(dog.torso, {std::cos(down), 0, -std::sin(down)});
   const double chest = cast(chest_origin, chest_direction, 2.0, &frame.chest_ir_hit);
-  frame.chest_ir_mm = clamp_mm(chest, ers7::kChestIrMinMm, ers7::kChestIrMaxMm);
+  reading.chest_distance_m = ir_distance_m(chest, ers7::kChestIrMinMm, ers7::kChestIrMaxMm);
   RayHit head_hit = RayHit::kNothing;
   const double ahead = cast(frame.camera.position, frame.camera.forward, 2.0, &head_hit);
-  frame.head_near_ir_mm = clamp_mm(ahead, kHeadNearIrMinMm, kHeadNearIrMaxMm);
-  frame.head_far_ir_mm = clamp_mm(ahead, kHeadFarIrMinMm, kHeadFarIrMaxMm);
+  reading.head_near_distance_m = ir_distance_m(ahead, kHeadNearIrMinMm, kHeadNearIrMaxMm);
+  reading.head_far_distance_m = ir_distance_m(ahead, kHeadFarIrMinMm, kHeadFarIrMaxMm);
 
-  for (int s = 0; s < hal::kTouchSensorCount; ++s) frame.touch_raw[s] = touch_value(pressed[s]);
+  // Every sensor draws its noise, the chin switch too, so the noise does not depend on what is pressed.
+  for (int s = 0; s < hal::kTouchSensorCount; ++s)
+    hal::set_touch_reading(reading, static_cast<hal::TouchSensor>(s), touch_value(pressed[s]));
   frame.ball_position = ball_position;
   frame.ball_visible = ball_shown;
 }
@@ -408,7 +412,7 @@ void DogWorld::Impl::watch_for_rest() {
   const bool still_targets = target == previous_target && limp_count == 0 && contacts_enabled;
   bool within = still_targets && quiet_frames > 0;
   for (int j = 0; within && j < ers7::kJointCount; ++j)
-    within = std::fabs(frame.joint_angles_rad[j] - window_joints[j]) <= kRestJointToleranceRad;
+    within = std::fabs(frame.reading.joint_angles_rad[j] - window_joints[j]) <= kRestJointToleranceRad;
   if (within) {
     const Vec3& p = frame.torso.position;
     const Vec3& p0 = window_torso.position;
@@ -419,7 +423,7 @@ void DogWorld::Impl::watch_for_rest() {
   }
   if (!within) {  // a new window starts here
     quiet_frames = still_targets ? 1 : 0;
-    window_joints = frame.joint_angles_rad;
+    window_joints = frame.reading.joint_angles_rad;
     window_torso = frame.torso;
     return;
   }

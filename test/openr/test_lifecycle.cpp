@@ -73,10 +73,10 @@ TEST(OpenrFlowControl, OneCommandBufferPerReadyKeepsTheEffectorFed) {
 
 TEST(OpenrStartUp, MotorPowerThenJointGainsInOrderWhileHoldingTheFoundPose) {
   test::EmulatedDog dog;
-  const sim::JointAngles found = dog.world.sensors().joint_angles_rad;
+  const sim::JointAngles found = dog.world.sensors().reading.joint_angles_rad;
   dog.run_s(0.25);  // power and gains only: the dog must not have moved
   for (int j = 0; j < ers7::kJointCount; ++j) {
-    EXPECT_NEAR(dog.world.sensors().joint_angles_rad[static_cast<std::size_t>(j)],
+    EXPECT_NEAR(dog.world.sensors().reading.joint_angles_rad[static_cast<std::size_t>(j)],
                 found[static_cast<std::size_t>(j)], 0.05)
         << ers7::kJointNames[j];
   }

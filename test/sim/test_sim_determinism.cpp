@@ -17,8 +17,8 @@ std::vector<double> trajectory(std::uint64_t seed) {
     dog.run(2.0, [&](const WorldSample& f) {
       samples.insert(samples.end(),
                      {f.torso.position.x, f.torso.position.y, f.torso.position.z, f.torso.quaternion[0],
-                      f.torso.quaternion[3], f.joint_angles_rad[2], f.accelerometer_mps2.z, f.chest_ir_mm,
-                      static_cast<double>(f.touch_raw[2])});
+                      f.torso.quaternion[3], f.reading.joint_angles_rad[2], f.reading.accelerometer_mps2[2],
+                      f.reading.chest_distance_m, static_cast<double>(f.reading.back_middle_touch)});
     });
   }
   return samples;

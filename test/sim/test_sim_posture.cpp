@@ -23,7 +23,7 @@ TEST(SimModel, ServosTrackTheStandPose) {
   const WorldSample& now = dog.world.sensors();
   const auto stand = motion::key_pose(motion::kPoseStand);
   for (int j = 0; j < ers7::kJointCount; ++j)
-    EXPECT_NEAR(now.joint_angles_rad[j], stand.joints[j], 0.08) << ers7::kJointNames[j];
+    EXPECT_NEAR(now.reading.joint_angles_rad[j], stand.joints[j], 0.08) << ers7::kJointNames[j];
 }
 
 TEST(SimModel, JointSignsPutTheLyingPawsWhereTheMotionModuleSays) {
@@ -47,7 +47,7 @@ TEST(SimModel, JointSignsPutTheLyingPawsWhereTheMotionModuleSays) {
 TEST(SimModel, KinematicTailAndMouthFollowAtServoSpeedAndTheNeckTurnsTheCamera) {
   DrivenDog dog;
   dog.run(0.5);
-  const JointAngles before = dog.world.sensors().joint_angles_rad;
+  const JointAngles before = dog.world.sensors().reading.joint_angles_rad;
   JointAngles targets = before;
   targets[ers7::kTailPan] = 0.6;
   targets[ers7::kMouth] = -0.5;
@@ -55,13 +55,14 @@ TEST(SimModel, KinematicTailAndMouthFollowAtServoSpeedAndTheNeckTurnsTheCamera) 
   dog.world.set_joint_targets(targets);
   dog.world.step_frame();
   // One 8 ms frame at 6 rad/s: 48 mrad at the most.
-  EXPECT_NEAR(dog.world.sensors().joint_angles_rad[ers7::kTailPan], before[ers7::kTailPan] + 0.048, 1e-9);
-  EXPECT_NEAR(dog.world.sensors().joint_angles_rad[ers7::kMouth], before[ers7::kMouth] - 0.048, 1e-9);
+  EXPECT_NEAR(dog.world.sensors().reading.joint_angles_rad[ers7::kTailPan], before[ers7::kTailPan] + 0.048,
+              1e-9);
+  EXPECT_NEAR(dog.world.sensors().reading.joint_angles_rad[ers7::kMouth], before[ers7::kMouth] - 0.048, 1e-9);
   for (int i = 0; i < 40; ++i) dog.world.step_frame();
   const WorldSample& now = dog.world.sensors();
-  EXPECT_DOUBLE_EQ(now.joint_angles_rad[ers7::kTailPan], 0.6);
-  EXPECT_DOUBLE_EQ(now.joint_angles_rad[ers7::kMouth], -0.5);
-  EXPECT_NEAR(now.joint_angles_rad[ers7::kNeckPan], 0.5, 0.05);
+  EXPECT_DOUBLE_EQ(now.reading.joint_angles_rad[ers7::kTailPan], 0.6);
+  EXPECT_DOUBLE_EQ(now.reading.joint_angles_rad[ers7::kMouth], -0.5);
+  EXPECT_NEAR(now.reading.joint_angles_rad[ers7::kNeckPan], 0.5, 0.05);
   const double heading = std::atan2(now.camera.forward.y, now.camera.forward.x) -
                          std::atan2(now.torso.rotation[3], now.torso.rotation[0]);
   EXPECT_NEAR(heading, 0.5, 0.08) << "the camera looks where the neck pans";
@@ -69,7 +70,8 @@ TEST(SimModel, KinematicTailAndMouthFollowAtServoSpeedAndTheNeckTurnsTheCamera) 
   targets[ers7::kTailPan] = -0.6;
   dog.world.set_joint_targets(targets);
   for (int i = 0; i < 10; ++i) dog.world.step_frame();
-  EXPECT_DOUBLE_EQ(dog.world.sensors().joint_angles_rad[ers7::kTailPan], 0.6) << "a limp tail stays put";
+  EXPECT_DOUBLE_EQ(dog.world.sensors().reading.joint_angles_rad[ers7::kTailPan], 0.6)
+      << "a limp tail stays put";
 }
 
 TEST(SimPosture, StandsSixtySecondsWithoutFalling) {
@@ -88,7 +90,7 @@ TEST(SimPosture, StandsSixtySecondsWithoutFalling) {
   EXPECT_GT(lowest, start_height - 0.02);
   EXPECT_GT(least_upright, 0.98);
   EXPECT_LT(std::hypot(end.torso.position.x, end.torso.position.y), 0.05);
-  for (int leg = 0; leg < ers7::kLegCount; ++leg) EXPECT_TRUE(end.paw_contact[leg]) << "paw " << leg;
+  for (int leg = 0; leg < ers7::kLegCount; ++leg) EXPECT_TRUE(end.reading.paw_contact[leg]) << "paw " << leg;
 }
 
 TEST(SimPosture, SitLowersTheRearHoldsStillAndStandsUpAgain) {

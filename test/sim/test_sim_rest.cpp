@@ -30,13 +30,14 @@ TEST(SimRest, AStandingDogComesToRestAndStaysExactlyPut) {
   EXPECT_EQ(dog.world.resting_frames(), 625);
   EXPECT_NEAR(dog.world.time_s() - time_at_rest, 5.0, 1e-9);
   for (int j = 0; j < ers7::kJointCount; ++j)
-    EXPECT_EQ(later.joint_angles_rad[j], rested.joint_angles_rad[j]);
+    EXPECT_EQ(later.reading.joint_angles_rad[j], rested.reading.joint_angles_rad[j]);
   EXPECT_EQ(later.torso.position.x, rested.torso.position.x);
   EXPECT_EQ(later.torso.position.z, rested.torso.position.z);
-  for (int leg = 0; leg < ers7::kLegCount; ++leg) EXPECT_TRUE(later.paw_contact[leg]) << "paw " << leg;
+  for (int leg = 0; leg < ers7::kLegCount; ++leg)
+    EXPECT_TRUE(later.reading.paw_contact[leg]) << "paw " << leg;
   // A resting body feels gravity only.
-  EXPECT_NEAR(later.accelerometer_mps2.x, rested.torso.rotation[6] * 9.81, 1e-9);
-  EXPECT_NEAR(later.accelerometer_mps2.z, rested.torso.rotation[8] * 9.81, 1e-9);
+  EXPECT_NEAR(later.reading.accelerometer_mps2[0], rested.torso.rotation[6] * 9.81, 1e-9);
+  EXPECT_NEAR(later.reading.accelerometer_mps2[2], rested.torso.rotation[8] * 9.81, 1e-9);
 }
 
 TEST(SimRest, NewTargetsWakeTheDogAndItWalks) {
@@ -55,11 +56,11 @@ TEST(SimRest, NewTargetsWakeTheDogAndItWalks) {
 TEST(SimRest, ALimpJointWakesTheDogAndKeepsItAwake) {
   DrivenDog dog;
   ASSERT_GT(frames_until_rest(dog, 1.0), 0);
-  const double knee = dog.world.sensors().joint_angles_rad[ers7::kLeftFrontKnee];
+  const double knee = dog.world.sensors().reading.joint_angles_rad[ers7::kLeftFrontKnee];
   dog.world.set_joint_limp(ers7::kNeckTilt, true);
   dog.world.set_joint_limp(ers7::kLeftFrontKnee, true);
   dog.run(2.0, [&](const WorldSample&) { EXPECT_FALSE(dog.world.at_rest()) << "rested with a limp joint"; });
-  EXPECT_GT(std::fabs(dog.world.sensors().joint_angles_rad[ers7::kLeftFrontKnee] - knee), 0.05)
+  EXPECT_GT(std::fabs(dog.world.sensors().reading.joint_angles_rad[ers7::kLeftFrontKnee] - knee), 0.05)
       << "the limp knee did not give under the dog's weight";
   dog.world.set_joint_limp(ers7::kNeckTilt, false);
   dog.world.set_joint_limp(ers7::kLeftFrontKnee, false);
@@ -82,8 +83,8 @@ TEST(SimRest, ATrainersHandsDoNotMoveTheDog) {
   dog.run(1.0);
   EXPECT_TRUE(dog.world.at_rest());
   const WorldSample& f = dog.world.sensors();
-  EXPECT_GT(f.touch_raw[static_cast<int>(hal::TouchSensor::kHead)], 0) << "the sensors go on while at rest";
-  EXPECT_LT(f.chest_ir_mm, kChestIrHandThresholdMm);
+  EXPECT_GT(f.reading.head_touch, 0) << "the sensors go on while at rest";
+  EXPECT_LT(f.reading.chest_distance_m, kChestHandThresholdM);
 }
 
 }  // namespace

@@ -9,8 +9,12 @@
 namespace klopfdog::sim::testing {
 namespace {
 
-const int kOnThreshold[hal::kTouchSensorCount] = {ers7::kHeadTouchOn, ers7::kBackFrontTouchOn,
-                                                  ers7::kBackMiddleTouchOn, ers7::kBackRearTouchOn, 1};
+const int kOnThreshold[hal::kTouchSensorCount - 1] = {ers7::kHeadTouchOn, ers7::kBackFrontTouchOn,
+                                                      ers7::kBackMiddleTouchOn, ers7::kBackRearTouchOn};
+
+int touch(const WorldSample& f, int sensor) {
+  return hal::touch_reading(f.reading, hal::TouchSensor(sensor));
+}
 
 TEST(SimSensors, EachPressReadsOnItsOwnSensorOnly) {
   DrivenDog dog;
@@ -20,19 +24,21 @@ TEST(SimSensors, EachPressReadsOnItsOwnSensorOnly) {
     dog.run(0.1);
     const WorldSample& f = dog.world.sensors();
     for (int other = 0; other < hal::kTouchSensorCount; ++other) {
-      if (other == s) {
-        EXPECT_GE(f.touch_raw[other], 40);
-        EXPECT_LE(f.touch_raw[other], 60);
-        EXPECT_GE(f.touch_raw[other], kOnThreshold[other]);
+      if (other == s && hal::TouchSensor(s) == hal::TouchSensor::kChin) {
+        EXPECT_EQ(touch(f, other), 1) << "the chin switch closes";
+      } else if (other == s) {
+        EXPECT_GE(touch(f, other), 40);
+        EXPECT_LE(touch(f, other), 60);
+        EXPECT_GE(touch(f, other), kOnThreshold[other]);
       } else {
-        EXPECT_EQ(f.touch_raw[other], 0) << "pressing " << s << " shows on " << other;
+        EXPECT_EQ(touch(f, other), 0) << "pressing " << s << " shows on " << other;
       }
     }
-    EXPECT_GT(f.chest_ir_mm, kChestIrHandThresholdMm) << "pressing " << s << " shows on the chest";
+    EXPECT_GT(f.reading.chest_distance_m, kChestHandThresholdM) << "pressing " << s << " shows on the chest";
     dog.world.trainer().release(hal::TouchSensor(s));
     dog.run(0.1);
     for (int other = 0; other < hal::kTouchSensorCount; ++other)
-      EXPECT_EQ(dog.world.sensors().touch_raw[other], 0);
+      EXPECT_EQ(touch(dog.world.sensors(), other), 0);
   }
 }
 
@@ -43,20 +49,20 @@ TEST(SimSensors, HandAtTheChestReadsCloseAndNothingElse) {
   dog.run(0.1);
   const WorldSample& f = dog.world.sensors();
   EXPECT_EQ(f.chest_ir_hit, RayHit::kHand);
-  EXPECT_LT(f.chest_ir_mm, kChestIrHandThresholdMm);
-  EXPECT_GE(f.chest_ir_mm, ers7::kChestIrMinMm);
-  for (int s = 0; s < hal::kTouchSensorCount; ++s) EXPECT_EQ(f.touch_raw[s], 0);
+  EXPECT_LT(f.reading.chest_distance_m, kChestHandThresholdM);
+  EXPECT_GE(f.reading.chest_distance_m, ers7::kChestIrMinMm / 1000.0);
+  for (int s = 0; s < hal::kTouchSensorCount; ++s) EXPECT_EQ(touch(f, s), 0);
   dog.world.trainer().remove_hand();
   dog.run(0.1);
-  EXPECT_GT(dog.world.sensors().chest_ir_mm, kChestIrHandThresholdMm);
+  EXPECT_GT(dog.world.sensors().reading.chest_distance_m, kChestHandThresholdM);
   EXPECT_NE(dog.world.sensors().chest_ir_hit, RayHit::kHand);
 }
 
-// The chest IR's lowest reading over a run, without a hand.
+// The chest IR's lowest reading over a run, without a hand, in metres.
 double lowest_chest_ir(DrivenDog& dog, double seconds) {
-  double lowest = ers7::kChestIrMaxMm;
+  double lowest = ers7::kChestIrMaxMm / 1000.0;
   dog.run(seconds, [&](const WorldSample& f) {
-    lowest = std::min(lowest, f.chest_ir_mm);
+    lowest = std::min(lowest, f.reading.chest_distance_m);
     EXPECT_NE(f.chest_ir_hit, RayHit::kHand);
   });
   return lowest;
@@ -66,17 +72,17 @@ TEST(SimSensors, NoPostureFakesAHandAtTheChest) {
   for (motion::Motion posture : {motion::kStand, motion::kSit, motion::kLie}) {
     DrivenDog dog(posture);
     const double lowest = lowest_chest_ir(dog, 3.0);
-    std::printf("%s: lowest chest IR %.0f mm\n", motion::motion_name(posture), lowest);
-    EXPECT_GT(lowest, kChestIrHandThresholdMm) << motion::motion_name(posture);
+    std::printf("%s: lowest chest IR %.0f mm\n", motion::motion_name(posture), lowest * 1000.0);
+    EXPECT_GT(lowest, kChestHandThresholdM) << motion::motion_name(posture);
   }
   DrivenDog dog;  // and every transition between them
-  double lowest = ers7::kChestIrMaxMm;
+  double lowest = ers7::kChestIrMaxMm / 1000.0;
   for (motion::Motion next : {motion::kSit, motion::kLie, motion::kStand, motion::kLie, motion::kSit}) {
     dog.generator.request(next);
     lowest = std::min(lowest, lowest_chest_ir(dog, 4.0));
   }
-  std::printf("transitions: lowest chest IR %.0f mm\n", lowest);
-  EXPECT_GT(lowest, kChestIrHandThresholdMm);
+  std::printf("transitions: lowest chest IR %.0f mm\n", lowest * 1000.0);
+  EXPECT_GT(lowest, kChestHandThresholdM);
 }
 
 TEST(SimSensors, WalkingIntoAWallDoesNotFakeAHand) {
@@ -85,21 +91,22 @@ TEST(SimSensors, WalkingIntoAWallDoesNotFakeAHand) {
   dog.generator.request(motion::kWalkForward);
   const double lowest = lowest_chest_ir(dog, 10.0);
   const WorldSample& f = dog.world.sensors();
-  std::printf("wall: lowest chest IR %.0f mm, torso at x %.3f m, chest sees %d\n", lowest, f.torso.position.x,
-              static_cast<int>(f.chest_ir_hit));
+  std::printf("wall: lowest chest IR %.0f mm, torso at x %.3f m, chest sees %d\n", lowest * 1000.0,
+              f.torso.position.x, static_cast<int>(f.chest_ir_hit));
   EXPECT_GT(f.torso.position.x, 0.15) << "the dog reached the wall";
   EXPECT_LT(f.torso.position.x, 0.40);
-  EXPECT_GT(lowest, kChestIrHandThresholdMm);
+  EXPECT_GT(lowest, kChestHandThresholdM);
 }
 
 TEST(SimSensors, StandingDogRestsOnFourPawsAndFeelsGravity) {
   DrivenDog dog;
   dog.run(1.0);
   const WorldSample& f = dog.world.sensors();
-  for (int leg = 0; leg < ers7::kLegCount; ++leg) EXPECT_TRUE(f.paw_contact[leg]);
-  EXPECT_NEAR(f.accelerometer_mps2.z, 9.81, 0.3);
-  EXPECT_NEAR(f.accelerometer_mps2.x, 0.0, 0.8);  // the heavy head pitches the torso down by about 3 degrees
-  EXPECT_NEAR(f.accelerometer_mps2.y, 0.0, 0.3);
+  for (int leg = 0; leg < ers7::kLegCount; ++leg) EXPECT_TRUE(f.reading.paw_contact[leg]);
+  EXPECT_NEAR(f.reading.accelerometer_mps2[2], 9.81, 0.3);
+  EXPECT_NEAR(f.reading.accelerometer_mps2[0], 0.0,
+              0.8);  // the heavy head pitches the torso down by about 3 degrees
+  EXPECT_NEAR(f.reading.accelerometer_mps2[1], 0.0, 0.3);
   EXPECT_NEAR(f.camera.forward.z, 0.0, 0.3) << "the nose camera looks roughly level";
   EXPECT_GT(f.camera.position.x, f.torso.position.x + 0.15);
   EXPECT_EQ(f.chest_ir_hit, RayHit::kFloor);

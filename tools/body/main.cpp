@@ -135,6 +135,57 @@ int run_loop(const Options& options, Backend& backend, bridge::Transport& transp
   return backend.body.health() == hal::Health::kFault ? cli::kExitFailure : cli::kExitOk;
 }
 
+// The body the options name, with what the loop needs of it.
+struct Dog {
+  std::unique_ptr<sim::SimBody> sim;
+  std::unique_ptr<body::Ers7Backend> ers7;
+  std::unique_ptr<Backend> backend;
+};
+
+// The real dog over its link: the wall's clock, the dog's own 32 ms updates pace the loop.
+// `pictures` (may be null) gets the camera's images, stamped with the loop's last update.
+Dog real_dog(const Options& options, bridge::Transport& transport, body::CameraPublisher* pictures,
+             std::atomic<std::int64_t>& last_utime) {
+  Dog dog;
+  auto robot = options.robot;
+  if (pictures)
+    robot.on_camera_image = [pictures, &last_utime](const cv::Mat& bgr) { pictures->offer(last_utime, bgr); };
+  dog.ers7 = std::make_unique<body::Ers7Backend>(robot, transport, options.dog);
+  body::Ers7Backend* link = dog.ers7.get();
+  ers7_link::Ers7Body& ers7_body = link->body();
+  const auto started = std::chrono::steady_clock::now();
+  bridge::BodyLoop::Hooks hooks;
+  hooks.trainer = [link](const lcmt_trainer_command& c) { link->annotate(c); };
+  hooks.before_step = [link](std::int64_t utime) { link->publish_link_health(utime); };
+  hooks.update_waiting = [&ers7_body] { return ers7_body.frame_waiting(); };  // the fd: once configured
+  const auto time_s = [started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  const auto after_step = [&last_utime](std::int64_t utime) { last_utime = utime; };
+  dog.backend.reset(new Backend{ers7_body, time_s, hooks, bridge::Pace::kRobot, after_step});
+  return dog;
+}
+
+// The simulated dog: its own clock, paced as the options say.
+Dog simulated_dog(const Options& options, body::CameraPublisher* pictures) {
+  Dog dog;
+  sim::SimBodyConfig config;
+  config.world.seed = options.seed;
+  config.camera = options.camera;
+  config.calibration = options.calibration_values;
+  if (options.lie) config.initial_motion = motion::kLie;
+  dog.sim = std::make_unique<sim::SimBody>(config);
+  sim::SimBody& sim = *dog.sim;
+  bridge::BodyLoop::Hooks hooks;
+  hooks.trainer = [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); };
+  const auto show = [&sim, pictures](std::int64_t utime) {
+    if (pictures && pictures->due()) pictures->offer(utime, sim.camera_image());
+  };
+  dog.backend.reset(
+      new Backend{sim, [&sim] { return sim.ground_truth().time_s; }, hooks, options.pace, show});
+  return dog;
+}
+
 // Builds the body the options name, runs it until stopped and shuts it down.
 int run_body(const Options& options) {
   const auto lcm_url = bridge::resolve_lcm_url(options.lcm_url);
@@ -144,53 +195,18 @@ int run_body(const Options& options) {
   if (options.camera && options.pictures_per_s > 0)
     pictures = std::make_unique<body::CameraPublisher>(lcm_url, options.dog, options.pictures_per_s);
   std::atomic<std::int64_t> last_utime{0};  // the loop's, for the robot link's pictures
-  std::unique_ptr<sim::SimBody> sim_body;
-  std::unique_ptr<body::Ers7Backend> ers7;
-  std::unique_ptr<Backend> backend;
-  if (options.ers7) {
-    auto robot = options.robot;
-    if (pictures)
-      robot.on_camera_image = [&pictures, &last_utime](const cv::Mat& bgr) {
-        pictures->offer(last_utime, bgr);
-      };
-    ers7 = std::make_unique<body::Ers7Backend>(robot, transport, options.dog);
-    auto& dog = ers7->body();
-    const auto started = std::chrono::steady_clock::now();
-    bridge::BodyLoop::Hooks hooks;
-    hooks.trainer = [&](const lcmt_trainer_command& c) { ers7->annotate(c); };
-    hooks.before_step = [&](std::int64_t utime) { ers7->publish_link_health(utime); };
-    hooks.update_waiting = [&dog] { return dog.frame_waiting(); };  // the descriptor: once configured, below
-    backend.reset(new Backend{
-        dog,
-        [started] {
-          return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        },
-        hooks, bridge::Pace::kRobot,  // the dog's own 32 ms clock paces it
-        [&last_utime](std::int64_t utime) { last_utime = utime; }});
-  } else {
-    sim::SimBodyConfig config;
-    config.world.seed = options.seed;
-    config.camera = options.camera;
-    config.calibration = options.calibration_values;
-    if (options.lie) config.initial_motion = motion::kLie;
-    sim_body = std::make_unique<sim::SimBody>(config);
-    sim::SimBody& sim = *sim_body;
-    bridge::BodyLoop::Hooks hooks;
-    hooks.trainer = [&sim](const lcmt_trainer_command& c) { obey_trainer(sim.trainer(), c); };
-    const auto show = [&sim, &pictures](std::int64_t utime) {
-      if (pictures && pictures->due()) pictures->offer(utime, sim.camera_image());
-    };
-    backend.reset(new Backend{sim, [&sim] { return sim.ground_truth().time_s; }, hooks, options.pace, show});
-  }
-  hal::Body& body = backend->body;
+  Dog dog = options.ers7 ? real_dog(options, transport, pictures.get(), last_utime)
+                         : simulated_dog(options, pictures.get());
+  hal::Body& body = dog.backend->body;
   // Whatever the job throws is a failure at run time: the reason on stderr, exit 1.
   for (auto transition : {&hal::Body::configure, &hal::Body::start}) {
     if (const hal::Result result = (body.*transition)(); !result.ok())
       throw std::runtime_error("the body did not start: " + result.reason);
   }
-  if (ers7) backend->hooks.update_fd = ers7->body().frame_fd();  // -1 until the body is configured
+  if (dog.ers7)
+    dog.backend->hooks.update_fd = dog.ers7->body().frame_fd();  // -1 until the body is configured
   cli::stop_on_signals();
-  const int code = run_loop(options, *backend, transport);
+  const int code = run_loop(options, *dog.backend, transport);
   if (const hal::Result result = body.shutdown(); !result.ok())
     throw std::runtime_error("the body did not shut down: " + result.reason);
   return code;

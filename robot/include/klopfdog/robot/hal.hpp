@@ -59,6 +59,31 @@ inline bool parse_touch_sensor(std::string_view name, TouchSensor* sensor) noexc
   return false;
 }
 
+// One touch sensor's raw reading in `sample`: a pressure sensor's AD value; the chin
+// switch 1 when closed, 0 when open.
+inline int touch_reading(const SensorSample& sample, TouchSensor sensor) noexcept {
+  switch (sensor) {
+    case TouchSensor::kHead: return sample.head_touch;
+    case TouchSensor::kBackFront: return sample.back_front_touch;
+    case TouchSensor::kBackMiddle: return sample.back_middle_touch;
+    case TouchSensor::kBackRear: return sample.back_rear_touch;
+    case TouchSensor::kChin: return sample.chin ? 1 : 0;
+    default: return 0;
+  }
+}
+
+// Sets it: `raw` is a pressure sensor's AD value; the chin switch closes when raw > 0.
+inline void set_touch_reading(SensorSample& sample, TouchSensor sensor, int raw) noexcept {
+  switch (sensor) {
+    case TouchSensor::kHead: sample.head_touch = raw; break;
+    case TouchSensor::kBackFront: sample.back_front_touch = raw; break;
+    case TouchSensor::kBackMiddle: sample.back_middle_touch = raw; break;
+    case TouchSensor::kBackRear: sample.back_rear_touch = raw; break;
+    case TouchSensor::kChin: sample.chin = raw > 0; break;
+    default: break;
+  }
+}
+
 // The ball as the camera's detector saw it in the latest image (vision::BallDetector
 // makes it, on the simulated and the real dog alike).
 struct BallSighting {

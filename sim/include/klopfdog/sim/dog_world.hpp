@@ -21,9 +21,9 @@ namespace klopfdog::sim {
 
 using JointAngles = std::array<double, ers7::kJointCount>;
 
-// Raw chest IR below this is a hand at the chest. Hand: 100 mm (the sensor's floor);
-// the floor and walls read well above it in every posture (docs/simulator.md).
-inline constexpr double kChestIrHandThresholdMm = 120.0;
+// A chest IR distance below this is a hand at the chest. Hand: 0.1 m (the sensor's
+// floor); the floor and walls read well above it in every posture (docs/simulator.md).
+inline constexpr double kChestHandThresholdM = 0.120;
 inline constexpr double kHeadNearIrMinMm = 50.0;
 inline constexpr double kHeadNearIrMaxMm = 500.0;
 inline constexpr double kHeadFarIrMinMm = 200.0;
@@ -41,18 +41,16 @@ struct BodyState {
   Vec3 angular_velocity;
 };
 
+// The world after an 8 ms frame: what the dog's own sensors read, in the HAL's names and
+// units (the one sample type from the sensor to the brain), and the ground truth beside it.
 struct WorldSample {
   double time_s = 0.0;
   std::int64_t frame_number = 0;
-  JointAngles joint_angles_rad{};
-  Vec3 accelerometer_mps2;  // specific force in the torso frame: about (0, 0, +9.81) at rest
-  std::array<bool, ers7::kLegCount> paw_contact{};
+  // The accelerometer is the specific force in the torso frame: about (0, 0, +9.81) at
+  // rest. A touch sensor reads 0 released, about 40..60 pressed.
+  hal::SensorSample reading;  // before the first frame: every IR at the end of its range
   std::array<Vec3, ers7::kLegCount> paw_positions{};  // ground truth, world frame: the paw spheres' centres
-  double chest_ir_mm = ers7::kChestIrMaxMm;
   RayHit chest_ir_hit = RayHit::kNothing;
-  double head_near_ir_mm = kHeadNearIrMaxMm;
-  double head_far_ir_mm = kHeadFarIrMaxMm;
-  std::array<int, hal::kTouchSensorCount> touch_raw{};  // 0 released, about 40..60 pressed
   BodyState torso;
   CameraPose camera;  // the nose camera, on the front of the head, looking along the head's forward axis
   Vec3 ball_position;
