@@ -46,6 +46,16 @@ class Trainer : public test::BodyWatcher {
   void hand_at_chest(bool on) {
     send(on ? lcmt_trainer_command::KIND_HAND_AT_CHEST : lcmt_trainer_command::KIND_HAND_AWAY);
   }
+  // Puts the hand at the chest and keeps it there until the body's frames show it, saying
+  // so again every 100 ms: at fast pace the body floods the group with its frames, and one
+  // trainer command can be lost among them (saying it again is what a hand that stays does).
+  [[nodiscard]] bool hold_hand_at_chest() {
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      hand_at_chest(true);
+      if (wait_for([&] { return stimulus_on("chest"); }, 100ms)) return true;
+    }
+    return false;
+  }
 
   // Whether the body's latest frame shows `stimulus` (a name of hal::kStimulusNames) on.
   bool stimulus_on(const char* stimulus) const {
@@ -140,7 +150,8 @@ TEST(BodyBrain, TheBodyStopsTheDogWhenTheBrainFallsSilent) {
   auto brain = start_brain(url);
   auto body = start_body(url, "wall");
   ASSERT_TRUE(person.wait_body_s(1.0));
-  person.hand_at_chest(true);  // the backward US: the brain keeps selecting backward
+  ASSERT_TRUE(person.hold_hand_at_chest()) << "the body never felt the hand at its chest";
+  // The backward US: the brain keeps selecting backward.
   ASSERT_TRUE(person.wait_for([&] { return person.action() == actions::kBackward; }, 5s));
   brain.signal(SIGKILL);
   brain.wait();
@@ -183,7 +194,8 @@ TEST_P(Watchdog, StopsTheDogWhenTheBrainHangsAndClearsWhenItComesBack) {
   auto body = start_body(url, pace.c_str());
   ASSERT_TRUE(brain.started() && body.started());
   ASSERT_TRUE(person.wait_body_s(1.0)) << "no frames from the body";
-  person.hand_at_chest(true);  // the backward US: the brain keeps selecting backward
+  ASSERT_TRUE(person.hold_hand_at_chest()) << pace << ": the body never felt the hand at its chest";
+  // The backward US: the brain keeps selecting backward.
   ASSERT_TRUE(person.wait_for([&] { return person.action() == actions::kBackward; }))
       << "the brain never made the dog walk backward";
   ASSERT_TRUE(person.wait_for([&] { return ok(person); })) << "the watchdog is not OK with the brain talking";
