@@ -1,5 +1,7 @@
 // What hal.hpp declares beside the Body interface: the names of its states and the
 // lifecycle's one transition table.
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "klopfdog/robot/hal.hpp"
@@ -86,9 +88,11 @@ Result Body::start() {
 Result Body::stop() { return carry_out(Transition::kStop, Health::kStopped, &Body::on_stop); }
 Result Body::shutdown() { return carry_out(Transition::kShutdown, Health::kShutDown, &Body::on_shutdown); }
 
-void Body::set_fault(const char* why) {
+Body::Body() { fault_.reserve(kFaultCapacity); }
+
+void Body::set_fault(const char* why) noexcept {
   health_ = Health::kFault;
-  fault_ = why;
+  fault_.assign(why, std::min(std::strlen(why), kFaultCapacity));
 }
 
 }  // namespace klopfdog::hal

@@ -1,9 +1,10 @@
 // What hal.hpp defines for every body: the lifecycle's one transition table
 // (hal::check_transition: each transition from each state, allowed or refused with
-// its reason), its results, and the one list of touch sensors.
+// its reason), its results, a fault and its reason, and the one list of touch sensors.
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "klopfdog/robot/hal.hpp"
 
@@ -78,4 +79,66 @@ TEST(TouchSensors, NamesParseBackAndOthersAreRefused) {
     EXPECT_FALSE(hal::parse_touch_sensor(other, &untouched)) << other;
     EXPECT_EQ(untouched, hal::TouchSensor::kChin) << "left alone";
   }
+}
+
+// Each touch sensor's field, named by hal::TouchSensor: set one, and only it reads.
+TEST(TouchSensors, EachReadingIsItsOwnField) {
+  for (int t = 0; t < hal::kTouchSensorCount; ++t) {
+    hal::SensorSample sample;
+    const auto sensor = static_cast<hal::TouchSensor>(t);
+    hal::set_touch_reading(sample, sensor, 47);
+    for (int other = 0; other < hal::kTouchSensorCount; ++other) {
+      const int expected = other != t ? 0 : sensor == hal::TouchSensor::kChin ? 1 : 47;
+      EXPECT_EQ(hal::touch_reading(sample, static_cast<hal::TouchSensor>(other)), expected)
+          << "set " << hal::touch_sensor_name(sensor) << ", read "
+          << hal::touch_sensor_name(static_cast<hal::TouchSensor>(other));
+    }
+  }
+  hal::SensorSample sample;
+  hal::set_touch_reading(sample, hal::TouchSensor::kBackRear, 52);
+  EXPECT_EQ(sample.back_rear_touch, 52);
+  hal::set_touch_reading(sample, hal::TouchSensor::kChin, 1);
+  EXPECT_TRUE(sample.chin);
+  hal::set_touch_reading(sample, hal::TouchSensor::kChin, 0);
+  EXPECT_FALSE(sample.chin) << "the chin switch opens again";
+}
+
+namespace {
+// A body whose next update finds the fault it is given.
+class FaultingBody : public hal::Body {
+ public:
+  explicit FaultingBody(std::string why) : why_(std::move(why)) {}
+  bool read_update(hal::SensorUpdate&) noexcept override {
+    set_fault(why_.c_str());
+    return true;
+  }
+  void command(actions::Action) noexcept override {}
+  bool poll_event(actions::ActionEvent&) noexcept override { return false; }
+
+ protected:
+  hal::Result on_configure() override { return hal::Result::success(); }
+  hal::Result on_start() override { return hal::Result::success(); }
+  hal::Result on_stop() override { return hal::Result::success(); }
+  hal::Result on_shutdown() override { return hal::Result::success(); }
+
+ private:
+  std::string why_;
+};
+}  // namespace
+
+// The fault's reason lives in room the body reserved (the update path allocates nothing;
+// test/sim's AFallAllocatesNothing counts it): a longer reason is cut to that room.
+TEST(Lifecycle, AFaultKeepsItsReasonUpToTheReservedRoomAndStartClearsIt) {
+  const std::string long_reason(300, 'x');
+  FaultingBody body(long_reason);
+  ASSERT_TRUE(body.configure().ok());
+  ASSERT_TRUE(body.start().ok());
+  hal::SensorUpdate update;
+  ASSERT_TRUE(body.read_update(update));
+  EXPECT_EQ(body.health(), Health::kFault);
+  EXPECT_EQ(body.fault(), long_reason.substr(0, hal::Body::kFaultCapacity));
+  ASSERT_TRUE(body.stop().ok());
+  ASSERT_TRUE(body.start().ok());
+  EXPECT_EQ(body.fault(), "");
+  EXPECT_EQ(body.health(), Health::kRunning);
 }

@@ -53,6 +53,25 @@ TEST(SimBodyNoAllocation, ASkippedCameraFrameAllocatesNothing) {
   EXPECT_EQ(dog.body.ground_truth().renders, renders_before);
 }
 
+// The dog falling over on the update path, the fault and its reason set, allocates
+// nothing either.
+TEST(SimBodyNoAllocation, AFallAllocatesNothing) {
+  sim::SimBodyConfig config;
+  config.camera = false;
+  config.fall_tilt_cos = 2.0;  // upright already counts as fallen: the first update falls
+  sim::SimBody body(config);
+  ASSERT_TRUE(body.configure().ok());
+  ASSERT_TRUE(body.start().ok());
+  hal::SensorUpdate update;
+  test::AllocationScope scope;
+  const bool read = body.read_update(update);
+  const long allocations = scope.count();
+  ASSERT_TRUE(read);
+  ASSERT_EQ(body.health(), hal::Health::kFault);
+  EXPECT_EQ(body.fault(), "the dog has fallen over");
+  EXPECT_EQ(allocations, 0);
+}
+
 // With the ball in view, two library calls still allocate on every camera frame:
 // - Mesa llvmpipe inside CameraRenderer::render (glFinish flushes, and each drawn
 //   primitive allocates a bin; about 10 per frame);

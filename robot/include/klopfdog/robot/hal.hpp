@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -166,6 +167,10 @@ Result check_transition(Transition transition, Health now);
 // reports its Result and throws nothing.
 class Body {
  public:
+  // The longest fault reason kept; a longer one is cut there.
+  static constexpr std::size_t kFaultCapacity = 127;
+
+  Body();
   virtual ~Body() = default;
 
   Result configure();  // reserves everything the body runs with
@@ -190,8 +195,9 @@ class Body {
   virtual Result on_start() = 0;
   virtual Result on_stop() = 0;
   virtual Result on_shutdown() = 0;
-  // A fault found while running (the dog fell): health() is kFault until stop().
-  void set_fault(const char* why);
+  // A fault found while running (the dog fell): health() is kFault until stop(). On the
+  // update path, so it allocates nothing: the reason goes into room reserved at construction.
+  void set_fault(const char* why) noexcept;
 
  private:
   Result carry_out(Transition transition, Health after, Result (Body::*how)());
