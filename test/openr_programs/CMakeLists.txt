@@ -21,7 +21,7 @@ endforeach()
 
 # Each runs the emulated dog in real time: one at a time, so that timing is the program's.
 foreach(program frames16 objcomm multi_effector led_ear joint_value limp camera_bands power_button
-                power_battery)
+                power_battery gcc33)
   add_test(NAME openr_programs.${program} COMMAND ${openr_programs_run} --program ${program})
   set_tests_properties(openr_programs.${program} PROPERTIES LABELS "openr;openr_programs" TIMEOUT 180
                                                             RESOURCE_LOCK ers7_emulator_realtime)
@@ -38,7 +38,8 @@ foreach(case missing_object corrupt_object truncated_gzip other_abi unknown_serv
 endforeach()
 
 # The programs are C++98 for the robot: each compiles alone with -m32 -std=c++98 -pedantic
-# against the host SDK's headers and the stubgen2 output, as Sony's gcc 3.3 would take it.
+# against the host SDK's headers and the stubgen2 output, as Sony's gcc 3.3 would take it
+# (but gcc33, written on purpose as only gcc 3.3 and the SDK's relaxed compiler take it).
 add_test(NAME openr_programs.cxx98_m32 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cxx98_m32.sh
                                                ${CMAKE_BINARY_DIR}/openr-host-sdk ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${openr_programs_work}/cxx98)

@@ -535,6 +535,67 @@ def check_power_battery(checks, emu, log):
 # counts 32 ms cycles, and the programs act on the cycle's events, so what a check reads
 # happens at the same dog time on a loaded machine too: each run lasts until the last of it
 # (measured, in brackets) and about a second more.
+def check_gcc33(checks, emu, log, args):
+    got = [fields(t) for t in object_lines(checks, emu, "OldStyle", "GCC33", 3)]
+    merged = {}
+    for g in got:
+        merged.update(g)
+    text = "\n".join(line for _, line in emu.lines)
+    checks.check("[OldStyle] GCC33 file_first_line Words read from the stick by fopen" in text,
+                 "fopen, fgets, malloc and memcpy with only <string> included read the stick's file")
+    checks.check(merged.get("sscanf_number") == "42" and merged.get("sscanf_word") == "gcc33" and
+                 merged.get("length") == "5", "sscanf and strlen read '42 gcc33' (%s)" % merged)
+    checks.check("OLDSTYLE printf reached standard output" in text, "printf reached standard output")
+    checks.check(merged.get("sensor_frames") == "10",
+                 "the observer of the CRLF stub.cfg (tabs, comments) got sensor frames through a CRLF CONNECT.CFG")
+    component = os.path.join(args.work, "gcc33", "OldStyle")
+    gxx = os.path.join(args.sdk, "bin", "mipsel-linux-g++")
+    include = os.path.join(args.sdk, "OPEN_R", "include")
+    flags = ["-I.", "-I" + os.path.join(include, "R4000"), "-I" + include, "-fsyntax-only", "OldStyle.cc"]
+    # klopfdog's own Makefiles add -pedantic -Werror: the relaxations are errors again.
+    strict = run([gxx, "-pedantic", "-Werror"] + flags, cwd=component)
+    checks.check(strict.returncode != 0 and "extra qualification" in strict.stdout and
+                 "-Werror=permissive" in strict.stdout,
+                 "with -pedantic -Werror the SDK's compiler refuses the extra qualification again (exit %d)" %
+                 strict.returncode)
+    # Without the SDK's forced <stdio.h>, <stdlib.h>, <string.h> the same source does not compile:
+    # the program shows the forced include, not some header that happens to bring them in.
+    bare = run(["g++", "-std=c++98", "-fpermissive"] + flags, cwd=component)
+    checks.check(bare.returncode != 0 and "'malloc' was not declared" in bare.stdout.replace("\u2018", "'").replace(
+        "\u2019", "'"), "plain g++ -fpermissive, without the SDK's forced include, does not know malloc (exit %d)" %
+                 bare.returncode)
+    check_ocf_forms(checks, args, component)
+
+
+# .ocf files as Sony's gensnap reads them: what mkbin links and what it refuses, with file:line.
+OCF_CASES = (
+    ("crlf_tabs_two_lines", "# c\r\nobject\tx 3072\r\n 16K 128 cache tlb user\r\n", None),
+    ("long_form", "object x x mCOOP pic pid none 3072 16384 none -1 128 nocache notlb kernel\n", None),
+    ("bad_heap_on_line_3", "# c\r\nobject x 3072\r\n 0K 128 cache tlb user\r\n", ":3: heap size"),
+    ("bad_mode_crlf", "object x 3072 16384 128 cache tlb root\r\n", ":1: \"root\": expected user or kernel"),
+    ("six_words", "object x 3072 16384 128 cache tlb\n", ":1: an object line has 7 words"),
+    ("not_object", "\n\nobjekt x 3072 16384 128 cache tlb user\n", ":3: expected \"object"),
+    ("only_comments", "# object x 3072 16384 128 cache tlb user\r\n", ": no object line"),
+)
+
+
+def check_ocf_forms(checks, args, component):
+    mkbin = os.path.join(args.sdk, "OPEN_R", "bin", "mkbin")
+    objects = [os.path.join(component, o) for o in ("OldStyleStub.o", "OldStyle.o")]
+    for name, text, error in OCF_CASES:
+        ocf = os.path.join(component, name + ".ocf")
+        target = os.path.join(component, name + ".bin")
+        write(ocf, text)
+        done = run([mkbin, "-p", args.sdk, "-o", target] + objects + [ocf, "-lObjectComm", "-lOPENR"])
+        if error is None:
+            checks.check(done.returncode == 0 and os.path.isfile(target),
+                         "mkbin links with the .ocf %s (exit %d: %s)" % (name, done.returncode, done.stdout.strip()))
+        else:
+            checks.check(done.returncode != 0 and (ocf + error) in done.stdout,
+                         "mkbin refuses the .ocf %s naming %s%s (%s)" % (name, os.path.basename(ocf), error,
+                                                                        done.stdout.strip()))
+
+
 PROGRAMS = {
     "frames16": (3.5, check_frames16, True),  # [2.6 s: the sweep's last buffer and "done"]
     "objcomm": (2.5, check_objcomm, False),  # [1.3 s: the tenth note and "done"]
@@ -545,6 +606,7 @@ PROGRAMS = {
     "camera_bands": (2.5, check_camera_bands, False),  # [0.1 s: three frames' bands; the rate over 2 s]
     "power_button": (12, check_power_button, True),  # an upper bound: the long press shuts the dog down
     "power_battery": (12, check_power_battery, False),  # likewise the low battery
+    "gcc33": (1.5, check_gcc33, False),  # [0.4 s: the tenth sensor frame]
 }
 
 # The sticks built once, by a test of their own (openr_programs.build_STICK, a fixture of the
@@ -589,7 +651,10 @@ def run_program(args):
         if views:
             check_views(checks, views, seconds)
     log = read_joint_log(checks, joint_log) if logged else None
-    checker(checks, emu, log)
+    if args.program == "gcc33":
+        check_gcc33(checks, emu, log, args)
+    else:
+        checker(checks, emu, log)
     return checks
 
 

@@ -8,7 +8,9 @@ STUBGEN    = $(OPENRSDK_ROOT)/OPEN_R/bin/stubgen2
 MKBIN      = $(OPENRSDK_ROOT)/OPEN_R/bin/mkbin
 MKBINFLAGS = -p $(OPENRSDK_ROOT)
 LIBS       = -L$(OPENRSDK_ROOT)/OPEN_R/lib -lObjectComm -lOPENR
-CXXFLAGS   = -O2 -g -Wall -I. -I$(OPENRSDK_ROOT)/OPEN_R/include/R4000 -I$(OPENRSDK_ROOT)/OPEN_R/include
+# -pedantic -Werror: klopfdog's own code stays strict; what the host SDK's compiler relaxes
+# for other programs (-fpermissive) is an error here again (docs/openr.md).
+CXXFLAGS   = -O2 -g -Wall -pedantic -Werror -I. -I$(OPENRSDK_ROOT)/OPEN_R/include/R4000 -I$(OPENRSDK_ROOT)/OPEN_R/include
 
 all: powerMonitor.bin
 

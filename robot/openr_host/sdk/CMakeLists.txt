@@ -6,7 +6,9 @@
 #   OPEN_R/bin/stubgen2, mkbin, gzcp               stubgen2.cpp, mkbin, gzcp here
 #   OPEN_R/include                                 a link to robot/openr_host/include
 #   OPEN_R/lib/libOPENR.so                         the host runtime (klopfdog_openr_host)
-#   OPEN_R/lib/libObjectComm.a, libInternet.a, libantMCOOP.a   empty: libOPENR.so has it all
+#   OPEN_R/lib/libObjectComm.a, libInternet.a, libantMCOOP.a, libERA201D1.a, libOFSpub.a,
+#   libapsys.a, libmcoopstub.a     every other library Sony's OPEN_R/lib has: empty archives,
+#                                  as libOPENR.so has it all
 set(KLOPFDOG_OPENR_SDK ${CMAKE_BINARY_DIR}/openr-host-sdk CACHE INTERNAL "the host OPEN-R SDK tree")
 set(sdk ${KLOPFDOG_OPENR_SDK})
 file(MAKE_DIRECTORY ${sdk}/bin ${sdk}/OPEN_R/bin ${sdk}/OPEN_R/lib)
@@ -34,7 +36,7 @@ configure_file(mipsel-linux-strip.in ${sdk}/bin/mipsel-linux-strip @ONLY FILE_PE
 configure_file(mkbin ${sdk}/OPEN_R/bin/mkbin COPYONLY FILE_PERMISSIONS ${executable})
 configure_file(gzcp ${sdk}/OPEN_R/bin/gzcp COPYONLY FILE_PERMISSIONS ${executable})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/robot/openr_host/include ${sdk}/OPEN_R/include SYMBOLIC)
-foreach(lib ObjectComm Internet antMCOOP)
+foreach(lib ObjectComm Internet antMCOOP ERA201D1 OFSpub apsys mcoopstub)
   file(WRITE ${sdk}/OPEN_R/lib/lib${lib}.a "!<arch>\n")  # an archive without members
 endforeach()
 

@@ -8,7 +8,10 @@
 //
 //   stubgen2 stub.cfg
 //
-// stub.cfg, one statement per line ("//" starts a comment; blank lines are ignored):
+// stub.cfg, one statement per line, read as Sony's stubgen2 reads it: carriage returns (CRLF
+// files) are dropped, blanks and tabs around the words are ignored, "//" starts a comment and
+// so does a line's first "#" (Sony's stubgen2 skips any line it does not know); blank lines
+// are ignored:
 //   ObjectName : Name
 //   NumOfOSubject : N          (or NumOfSubject)
 //   NumOfOObserver : N         (or NumOfObserver)
@@ -93,10 +96,14 @@ int count_value(const std::string& value, const std::string& key) {
   return std::stoi(value);
 }
 
-// The line without its comment ("//" outside the quoted service name to the end) and blanks.
+// The line without its carriage returns, its comment ("//" outside the quoted service name to
+// the end, or a line begun with "#") and blanks.
 std::string strip_comment(const std::string& raw) {
-  std::string line = raw;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::string line;
+  for (char c : raw) {
+    if (c != '\r') line += c;
+  }
+  if (trim(line).starts_with('#')) return "";
   bool quoted = false;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     if (line[i] == '"') quoted = !quoted;
