@@ -19,12 +19,24 @@ option(KLOPFDOG_BENCHMARKS "Build the benchmarks and their smoke tests" ON)
 # The sanitizer build leaves out the web study too: Boost.Beast's templates take four
 # minutes to compile under the sanitizers, more than CI's budget has room for.
 option(KLOPFDOG_WEB "Build klopfdog web (the study online) and its tests" ON)
+# The robot's own build (preset mipsel): only the code that runs on the dog and its unit
+# tests, cross-compiled for the dog's CPU and run under qemu (test/robot_cpu).
+option(KLOPFDOG_ROBOT_ONLY "Build only the on-robot libraries and their unit tests" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(KlopfdogBuild)
-include(KlopfdogDependencies)
-
 enable_testing()
+
+if(KLOPFDOG_ROBOT_ONLY)
+  add_subdirectory(robot/motion)
+  add_subdirectory(robot/actions)
+  add_subdirectory(robot/protocol)
+  add_subdirectory(robot/openr)
+  add_subdirectory(test/robot_cpu)
+  return()
+endif()
+
+include(KlopfdogDependencies)
 
 add_subdirectory(core)
 add_subdirectory(robot)

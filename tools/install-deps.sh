@@ -5,7 +5,8 @@
 set -euo pipefail
 
 DEBIAN_PACKAGES=(
-  build-essential g++-multilib cmake ninja-build pkg-config clang-format
+  build-essential g++-12-multilib gcc-12-multilib cmake ninja-build pkg-config clang-format
+  g++-mipsel-linux-gnu libc6-dev-mipsel-cross qemu-user
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libode-dev libosmesa6-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
@@ -36,6 +37,17 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# -m32 needs the kernel's x86 asm headers at /usr/include/asm. Debian's g++-multilib only adds
+# that link, and conflicts with every cross compiler (g++-mipsel-linux-gnu, for the dog's CPU),
+# so the link is made here as that package makes it; cross compilers never search /usr/include.
+if [[ ! -e /usr/include/asm && -d /usr/include/x86_64-linux-gnu/asm ]]; then
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "klopfdog: /usr/include/asm is missing (for g++ -m32): run this script as root" >&2
+    exit 1
+  fi
+  ln -s x86_64-linux-gnu/asm /usr/include/asm
 fi
 
 python_has() { python3 -c "import $1" >/dev/null 2>&1; }

@@ -2,6 +2,17 @@
 # (robot/openr_host); robot/openr/Makefile builds the same sources with Sony's SDK, or with
 # the host SDK for the emulator's memory stick (below).
 
+# What the body object keeps apart from OPEN-R: the link's mailbox and camera copy, the link
+# settings and the safety rules. Plain C++98, so the robot-only build (preset mipsel) builds
+# and tests it for the dog's CPU too.
+add_library(klopfdog_openr_link STATIC link.cpp link_config.cpp safety.cpp)
+target_include_directories(klopfdog_openr_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(klopfdog_openr_link PUBLIC klopfdog_protocol klopfdog_motion)
+klopfdog_cxx98(klopfdog_openr_link)
+if(KLOPFDOG_ROBOT_ONLY)
+  return()
+endif()
+
 # The host SDK's stubgen2 writes def.h, entry.h and the stub, as it does for the Makefile.
 set(KLOPFBODY_STUB_DIR ${CMAKE_CURRENT_BINARY_DIR}/openr_stub)
 set(KLOPFBODY_STUB ${KLOPFBODY_STUB_DIR}/KlopfBodyStub.cc)
@@ -15,10 +26,10 @@ add_custom_command(
   COMMENT "stubgen2 robot/openr/stub.cfg"
   VERBATIM)
 
-add_library(klopfdog_openr_objects STATIC
-  KlopfBody.cc link.cpp link_config.cpp safety.cpp ant_link.cpp ${KLOPFBODY_STUB})
+add_library(klopfdog_openr_objects STATIC KlopfBody.cc ant_link.cpp ${KLOPFBODY_STUB})
 target_include_directories(klopfdog_openr_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${KLOPFBODY_STUB_DIR})
-target_link_libraries(klopfdog_openr_objects PUBLIC klopfdog_openr_host klopfdog_actions klopfdog_protocol)
+target_link_libraries(klopfdog_openr_objects PUBLIC klopfdog_openr_host klopfdog_openr_link klopfdog_actions
+                                                    klopfdog_protocol)
 target_compile_definitions(klopfdog_openr_objects PUBLIC
   KLOPFDOG_OPENR_CONF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/MS/OPEN-R/MW/CONF")
 klopfdog_cxx98(klopfdog_openr_objects)

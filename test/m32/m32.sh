@@ -102,8 +102,10 @@ case $mode in
     robot_sources="$src/robot/protocol/wire.cpp $src/robot/protocol/sha256.cpp $src/robot/protocol/crc32.cpp
       $src/robot/protocol/nonce.cpp $src/robot/openr/link_config.cpp $src/robot/openr/link.cpp
       $src/robot/openr/safety.cpp $src/robot/motion/motion.cpp $src/robot/actions/actions.cpp"
+    # test/robot_cpu's bit-exact digests are left out: -m32 computes in the x87's 80-bit
+    # registers, which no dog has (the MIPS build under qemu holds the robot to them).
     tests="$src/test/ers7/test_crypto.cpp $src/test/ers7/test_protocol.cpp $src/test/sim/test_motion.cpp
-      $src/test/m32/test_safety_rules.cpp"
+      $src/test/m32/test_safety_rules.cpp $src/test/robot_cpu/test_wire_bytes.cpp $src/test/robot_cpu/test_camera_copy.cpp"
     includes="-I$src/robot/include -I$src/robot/openr -I$src/robot/protocol"
     n=0
     for f in $robot_sources; do
