@@ -30,6 +30,8 @@ CXXFLAGS= \
 	-O2 \
 	-g \
 	-Wall \
+	-pedantic \
+	-Werror \
 	-MMD \
 	-I. \
 	-I$(SRCDIR) \

@@ -51,3 +51,27 @@ add_library(robot_sources_mips3 OBJECT ${robot_sources})
 target_include_directories(robot_sources_mips3 PRIVATE ${robot_includes})
 target_compile_options(robot_sources_mips3 PRIVATE -march=mips3 -mabi=32)
 klopfdog_cxx98(robot_sources_mips3)
+
+# The on-robot objects through their own Makefiles, with the SDK's variables, against an SDK
+# tree whose bin/mipsel-linux-g++ makes o32 MIPS III code (mips3_sdk/); its stubgen2 is the
+# host SDK's, built for this machine.
+set(mips3_sdk ${CMAKE_BINARY_DIR}/openr-mips3-sdk)
+file(MAKE_DIRECTORY ${mips3_sdk}/bin ${mips3_sdk}/OPEN_R/bin ${mips3_sdk}/OPEN_R/lib)
+find_program(KLOPFDOG_HOST_CXX NAMES g++ c++ REQUIRED NO_CMAKE_FIND_ROOT_PATH)
+find_program(KLOPFDOG_MIPSEL_STRIP ${KLOPFDOG_MIPSEL_PREFIX}-strip REQUIRED)
+find_program(KLOPFDOG_MIPSEL_READELF ${KLOPFDOG_MIPSEL_PREFIX}-readelf REQUIRED)
+set(stubgen2_source ${PROJECT_SOURCE_DIR}/robot/openr_host/sdk/stubgen2.cpp)
+add_custom_command(OUTPUT ${mips3_sdk}/OPEN_R/bin/stubgen2
+                   COMMAND ${KLOPFDOG_HOST_CXX} -std=c++20 -O1 -Wall -Wextra -Werror ${stubgen2_source}
+                           -o ${mips3_sdk}/OPEN_R/bin/stubgen2
+                   DEPENDS ${stubgen2_source} COMMENT "stubgen2 for this machine" VERBATIM)
+add_custom_target(openr-mips3-sdk ALL DEPENDS ${mips3_sdk}/OPEN_R/bin/stubgen2)
+set(executable OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+configure_file(mips3_sdk/mipsel-linux-g++.in ${mips3_sdk}/bin/mipsel-linux-g++ @ONLY FILE_PERMISSIONS ${executable})
+configure_file(mips3_sdk/mkbin.in ${mips3_sdk}/OPEN_R/bin/mkbin @ONLY FILE_PERMISSIONS ${executable})
+file(CREATE_LINK ${KLOPFDOG_MIPSEL_STRIP} ${mips3_sdk}/bin/mipsel-linux-strip SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/robot/openr_host/include ${mips3_sdk}/OPEN_R/include SYMBOLIC)
+add_test(NAME mipsel.openr_makefile_mips3
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openr_makefile_mips3.sh ${mips3_sdk} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/makefile_mips3 ${KLOPFDOG_MIPSEL_READELF})
+set_tests_properties(mipsel.openr_makefile_mips3 PROPERTIES LABELS "mipsel;robot")
