@@ -7,7 +7,7 @@
 add_library(klopfdog_openr_host SHARED src/objcomm.cpp src/runtime.cpp src/ant.cpp src/ant_socket.cpp src/ms_files.cpp
                                        src/memory_stick.cpp src/connections.cpp src/system_time.cpp src/sdk_classes.cpp
                                        src/cycle.cpp src/openr_api.cpp src/camera.cpp src/robot_design.cpp
-                                       src/recorders.cpp)
+                                       src/recorders.cpp src/data_archive.cpp src/calendar_time.cpp)
 target_include_directories(klopfdog_openr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/include/R4000
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/include/MCOOP

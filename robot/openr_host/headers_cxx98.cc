@@ -15,8 +15,12 @@
 #include <OPENR/DataManager.h>
 #include <OPENR/MWInformationTypes.h>
 #include <OPENR/MemoryMapAgent.h>
+#include <OPENR/OCalendarTime.h>
+#include <OPENR/ODataArchive.h>
 #include <OPENR/ODataFormats.h>
+#include <OPENR/ODebug.h>
 #include <OPENR/OFbkImage.h>
+#include <OPENR/OList.h>
 #include <OPENR/OMemoryLocator.h>
 #include <OPENR/OObject.h>
 #include <OPENR/OObserver.h>
@@ -33,6 +37,7 @@
 #include <OPENR/OSubject.h>
 #include <OPENR/OSubjectInfo.h>
 #include <OPENR/OSyslog.h>
+#include <OPENR/OTLStatus.h>
 #include <OPENR/OTime.h>
 #include <OPENR/OUnits.h>
 #include <OPENR/OVRData.h>
@@ -46,6 +51,7 @@
 #include <OPENR/ShmUnitAllocator.h>
 #include <OPENR/StackAllocator.h>
 #include <OPENR/core_macro.h>
+#include <ObjectEntryTable.h>
 #include <SystemError.h>
 #include <SystemResource.h>
 #include <SystemTime.h>

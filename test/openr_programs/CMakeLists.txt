@@ -21,7 +21,7 @@ endforeach()
 
 # Each runs the emulated dog in real time: one at a time, so that timing is the program's.
 foreach(program frames16 objcomm multi_effector led_ear joint_value limp camera_bands power_button
-                power_battery gcc33)
+                power_battery gcc33 sdk_headers)
   add_test(NAME openr_programs.${program} COMMAND ${openr_programs_run} --program ${program})
   set_tests_properties(openr_programs.${program} PROPERTIES LABELS "openr;openr_programs" TIMEOUT 180
                                                             RESOURCE_LOCK ers7_emulator_realtime)

@@ -82,6 +82,7 @@ class Emulator:
         if joint_log:
             self.cmd += ["--joint-log", joint_log]
         self.cmd += list(extra)
+        self.stick = stick
         self.lines = []
         self.lock = threading.Lock()
         self.started = time.monotonic()
@@ -567,6 +568,59 @@ def check_gcc33(checks, emu, log, args):
     check_ocf_forms(checks, args, component)
 
 
+def oda_bytes(files):
+    """An .ODA archive in the ERS-7's layout: a 64-byte header ("ODAR", version, count, entry
+    size 144), 144-byte entries (kind, 128-byte name, offset, size, reserved), the data."""
+    header = b"ODAR" + (0x30000).to_bytes(4, "little") + len(files).to_bytes(4, "little") + \
+        (144).to_bytes(4, "little") + bytes(48)
+    offset = 64 + 144 * len(files)
+    entries, data = b"", b""
+    for kind, name, payload in files:
+        entries += kind.ljust(4, b"\0") + name.ljust(128, b"\0") + (offset + len(data)).to_bytes(4, "little") + \
+            len(payload).to_bytes(4, "little") + bytes(4)
+        data += payload
+    return header + entries + data
+
+
+TEST_ODA = [(b"WAVE", b"hello", b"RIFF-not-really"), (b"OMTN", b"walk", b"motion-bytes")]
+SAVED_ODA = [(b"WAVE", b"hello", b"RIFF-not-really"), (b"OMTN", b"walk", b"MOTION-BYTES")]
+
+
+def check_sdk_headers(checks, emu, log):
+    got = {}
+    for t in object_lines(checks, emu, "Headers", "HEADERS", 10):
+        words = t.split(None, 1)
+        got[words[0]] = words[1] if len(words) > 1 else ""
+    expect = {
+        "list": "3,1,2 size 3 max 4",
+        "list_inserted": "3,9,1,2 overflow 1",
+        "list_erased": "1 front 1 back 1",
+        "list_empty": "size 0 underflow 1",
+        "calendar_rfc2822": "Thu, 06 May 2004 16:08:09 +0900",
+        "calendar": "year 4 month 5 day 6 hour 16 dow 4 proper 1",
+        "calendar_back": "1083827289 zone 9",
+        "calendar_leap": "dow 0 feb30_proper 0 later 1",
+        "archive": None,
+        "entry_undef": "1",
+    }
+    for key, value in expect.items():
+        if value is not None:
+            checks.check(got.get(key) == value, "HEADERS %s: %r (expected %r)" % (key, got.get(key), value))
+    archive = [t for t in tagged(emu.lines, "Headers", "HEADERS")[0] if t.startswith("archive ")]
+    for want in ("archive files 2 hello 0 walk 1 wave_walk -1",
+                 "archive walk_data motion-bytes size 12 magic_omtn 1 name walk",
+                 "archive saved 1 deleted_files -1"):
+        checks.check(want in archive, "ODataArchive: %r (%s)" % (want, archive))
+    saved = os.path.join(emu.stick, "OPEN-R", "MW", "DATA", "P", "SAVED.ODA")
+    data = open(saved, "rb").read() if os.path.isfile(saved) else b""
+    checks.check(data == oda_bytes(SAVED_ODA), "ODataArchive::Save wrote the changed archive to the stick (%d bytes)" %
+                 len(data))
+    text = "\n".join(line for _, line in emu.lines)
+    checks.check("HEADERS_PRINTF 7" in text, "ODebug's PRINTF printed")
+    checks.check("HEADERS_DPRINTF" not in text and "HEADERS_ODEBUG" not in text,
+                 "DPRINTF and ODEBUG print nothing without OPENR_DEBUG")
+
+
 # .ocf files as Sony's gensnap reads them: what mkbin links and what it refuses, with file:line.
 OCF_CASES = (
     ("crlf_tabs_two_lines", "# c\r\nobject\tx 3072\r\n 16K 128 cache tlb user\r\n", None),
@@ -607,6 +661,7 @@ PROGRAMS = {
     "power_button": (12, check_power_button, True),  # an upper bound: the long press shuts the dog down
     "power_battery": (12, check_power_battery, False),  # likewise the low battery
     "gcc33": (1.5, check_gcc33, False),  # [0.4 s: the tenth sensor frame]
+    "sdk_headers": (1, check_sdk_headers, False),  # everything in DoStart
 }
 
 # The sticks built once, by a test of their own (openr_programs.build_STICK, a fixture of the
@@ -635,6 +690,11 @@ def run_program(args):
         os.makedirs(scratch)
     else:
         scratch, stick = build(args, args.program)
+    if args.program == "sdk_headers":
+        data = os.path.join(stick, "OPEN-R", "MW", "DATA", "P")
+        os.makedirs(data, exist_ok=True)
+        with open(os.path.join(data, "TEST.ODA"), "wb") as f:
+            f.write(oda_bytes(TEST_ODA))
     seconds, checker, logged = PROGRAMS[args.program]
     joint_log = os.path.join(scratch, "joints.csv") if logged else None
     if args.program == "power_button":
