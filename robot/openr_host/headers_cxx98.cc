@@ -1,5 +1,7 @@
 /* Compiles every stand-in header the objects may include, as C++98. core_macro.h
  * includes the object's "entry.h": headers_cxx98/entry.h stands in for it. */
+#include <DNSEndpointErr.h>
+#include <DNSEndpointMsg.h>
 #include <DownloaderError.h>
 #include <EndpointTypes.h>
 #include <EventID.h>

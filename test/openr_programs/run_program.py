@@ -602,6 +602,7 @@ def check_sdk_headers(checks, emu, log):
         "calendar_leap": "dow 0 feb30_proper 0 later 1",
         "archive": None,
         "entry_undef": "1",
+        "dns": "name aibo.example error_fail 1 operations 9",
     }
     for key, value in expect.items():
         if value is not None:

@@ -1,5 +1,6 @@
 #include "Headers.h"
 
+#include <DNSEndpointMsg.h>
 #include <OPENR/OCalendarTime.h>
 #include <OPENR/ODataArchive.h>
 #include <OPENR/ODebug.h>
@@ -118,6 +119,11 @@ void Headers::UseDebug() {
   DPRINTF(("HEADERS_DPRINTF only with OPENR_DEBUG\n"));
   ODEBUG(printf("HEADERS_ODEBUG only with OPENR_DEBUG\n"));
   fflush(stdout);
+  antModuleRef dns;
+  DNSEndpointGetHostByNameMsg lookup(dns, "aibo.example");
+  DNSEndpointGetHostByNameMsg copy(lookup);
+  OSYSPRINT(("HEADERS dns name %s error_fail %d operations %d\n", copy.name, copy.error == DNS_FAIL ? 1 : 0,
+             DNSENDPOINT_OPERATION_NUM));
   ObjectEntry undefined = {UNDEF, ENTRY_UNDEF};
   OSYSPRINT(("HEADERS entry_undef %d\n", undefined.entry != 0 ? 1 : 0));
 }
