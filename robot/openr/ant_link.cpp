@@ -420,25 +420,9 @@ void AntLink::flush(bool camera) {
 /* Takes the mailbox's latest layer, averaged down by the scale, as the image to send. */
 void AntLink::snapshot_camera() {
   const CameraLayer& layer = mailbox_->latest_camera_layer();
-  const int s = camera_scale_;
-  image_width_ = layer.width / s;
-  image_height_ = layer.height / s;
-  const int plane = image_width_ * image_height_;
-  const uint8_t* const planes[3] = {layer.y, layer.cr, layer.cb};
-  for (int p = 0; p < 3; ++p) {
-    uint8_t* out = image_ + p * plane;
-    for (int row = 0; row < image_height_; ++row) {
-      for (int col = 0; col < image_width_; ++col) {
-        int sum = 0;
-        for (int dy = 0; dy < s; ++dy) {
-          const uint8_t* in = planes[p] + (row * s + dy) * layer.row_stride + col * s;
-          for (int dx = 0; dx < s; ++dx) sum += in[dx];
-        }
-        out[row * image_width_ + col] = static_cast<uint8_t>((sum + s * s / 2) / (s * s));
-      }
-    }
-  }
-  image_bytes_ = 3 * plane;
+  image_width_ = layer.width / camera_scale_;
+  image_height_ = layer.height / camera_scale_;
+  image_bytes_ = scale_camera_layer(layer, camera_scale_, image_);
   image_sent_ = 0;
   image_frame_ = layer.frame_number;
   ++image_number_;

@@ -12,6 +12,26 @@ const char* safety_state_name(SafetyState state) {
   return state >= 0 && state < kSafetyStateCount ? kNames[state] : "unknown";
 }
 
+int scale_camera_layer(const CameraLayer& layer, int scale, uint8_t* out) {
+  const int width = layer.width / scale, height = layer.height / scale;
+  const int plane = width * height;
+  const uint8_t* const planes[3] = {layer.y, layer.cr, layer.cb};
+  for (int p = 0; p < 3; ++p) {
+    uint8_t* to = out + p * plane;
+    for (int row = 0; row < height; ++row) {
+      for (int col = 0; col < width; ++col) {
+        int sum = 0;
+        for (int dy = 0; dy < scale; ++dy) {
+          const uint8_t* in = planes[p] + (row * scale + dy) * layer.row_stride + col * scale;
+          for (int dx = 0; dx < scale; ++dx) sum += in[dx];
+        }
+        to[row * width + col] = static_cast<uint8_t>((sum + scale * scale / 2) / (scale * scale));
+      }
+    }
+  }
+  return 3 * plane;
+}
+
 LinkMailbox::LinkMailbox() : health_fresh_(false), health_reports_(0), sensor_frames_(0), camera_layers_(0) {
   memset(&health_, 0, sizeof health_);
   memset(&camera_, 0, sizeof camera_);

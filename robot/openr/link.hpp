@@ -64,6 +64,11 @@ struct CameraLayer {
   const uint8_t* cb;
 };
 
+/* The layer averaged down by `scale` (1, 2 or 4) into `out`: the Y, Cr and Cb planes of
+ * (width / scale) x (height / scale) pixels back to back, each pixel the rounded mean of
+ * its scale x scale block. Returns the bytes written (3 planes). */
+int scale_camera_layer(const CameraLayer& layer, int scale, uint8_t* out);
+
 struct HealthReport {
   uint32_t frame_number;
   SafetyState state;

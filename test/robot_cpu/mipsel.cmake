@@ -75,3 +75,13 @@ add_test(NAME mipsel.openr_makefile_mips3
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openr_makefile_mips3.sh ${mips3_sdk} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/makefile_mips3 ${KLOPFDOG_MIPSEL_READELF})
 set_tests_properties(mipsel.openr_makefile_mips3 PROPERTIES LABELS "mipsel;robot")
+
+# The body object's cost on the dog: cycle_cost.sh counts the instructions cycle_cost
+# executes under qemu-mipsel (docs/deploy-ers7.md has the figures). The test runs it briefly
+# and checks that each figure it prints is a positive count.
+add_executable(cycle_cost cycle_cost.cpp $<TARGET_OBJECTS:robot_unit_tests_sources>)
+target_include_directories(cycle_cost PRIVATE ${robot_includes})
+klopfdog_warnings(cycle_cost)
+add_test(NAME mipsel.cycle_cost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cycle_cost.sh $<TARGET_FILE:cycle_cost> 3 smoke)
+set_tests_properties(mipsel.cycle_cost PROPERTIES LABELS "mipsel;benchmark"
+                     PASS_REGULAR_EXPRESSION "per 32 ms update, camera 15 fps: [1-9][0-9]* instructions")

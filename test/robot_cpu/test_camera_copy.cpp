@@ -48,3 +48,32 @@ TEST(CameraCopy, PlanesAtEveryMisalignmentArriveWhole) {
   }
   EXPECT_EQ(mailbox.camera_layers(), 12);
 }
+
+TEST(CameraCopy, ScalingAveragesEachBlockFromMisalignedPlanes) {
+  const int width = 8, height = 4, stride = 3 * width + 1;
+  for (int offset = 0; offset < 4; ++offset) {
+    std::vector<std::uint8_t> layer(static_cast<std::size_t>(stride * height + 3 * width + 4));
+    for (int row = 0; row < height; ++row) {
+      for (int x = 0; x < 3 * width; ++x)
+        layer[static_cast<std::size_t>(offset + row * stride + x)] = static_cast<std::uint8_t>(10 * row + x);
+    }
+    openr::CameraLayer in{};
+    in.width = width;
+    in.height = height;
+    in.row_stride = stride;
+    in.y = layer.data() + offset;
+    in.cr = in.y + width;
+    in.cb = in.y + 2 * width;
+    std::uint8_t out[3 * width * height];
+    ASSERT_EQ(openr::scale_camera_layer(in, 1, out), 3 * width * height);
+    EXPECT_EQ(out[width + 3], 10 + 3) << "scale 1 copies: Y row 1, column 3";
+    EXPECT_EQ(out[width * height + 2], 2 + width) << "Cr plane, row 0, column 2";
+    ASSERT_EQ(openr::scale_camera_layer(in, 2, out), 3 * (width / 2) * (height / 2));
+    // Y block rows 0-1, columns 2-3: (2 + 3 + 12 + 13) / 4 = 7.5, rounded to 8.
+    EXPECT_EQ(out[1], 8);
+    // Cb block rows 2-3, columns 6-7: (36 + 37 + 46 + 47) / 4 + ... all shifted by 2 * width.
+    EXPECT_EQ(out[2 * (width / 2) * (height / 2) + (width / 2) + 3],
+              (20 + 2 * width + 6 + 20 + 2 * width + 7 + 30 + 2 * width + 6 + 30 + 2 * width + 7 + 2) / 4);
+    ASSERT_EQ(openr::scale_camera_layer(in, 4, out), 3 * 2 * 1);
+  }
+}
