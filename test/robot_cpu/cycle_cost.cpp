@@ -6,9 +6,9 @@
 // 8 ms samples, watch for a fall, take the PC's command every third update (its frame
 // parsed, its MAC checked, replay window), four 8 ms frames of joint targets from the
 // action executor and the motion module, and the sensor frame encoded and sealed for the
-// PC; health every 256 ms. With the camera on, every camera image is copied from its layer
-// (LinkMailbox), averaged down by the scale and sent as sealed 1 KiB chunks, as AntLink
-// does. What OPEN-R itself does (the system's calls, Aperios's scheduling, the network
+// PC; health every 256 ms. With the camera on, each update's camera layer is copied
+// (LinkMailbox), and images averaged down by the scale go out as sealed 1 KiB chunks at
+// AntLink's pace. What OPEN-R itself does (the system's calls, Aperios's scheduling, the network
 // stack) is the system's cost, not the object's, and is not here.
 #include <cstdint>
 #include <cstdio>
@@ -34,7 +34,8 @@ volatile std::uint32_t sink;  // keeps the work from being optimised away
 struct Camera {
   int fps, scale;
   std::vector<std::uint8_t> layer, image;
-  long credit = 0;
+  long credit = 1000;  // as AntLink's session starts
+  int bytes = 0, sent = 0;
   std::uint32_t images = 0;
 };
 
@@ -59,10 +60,13 @@ openr::LinkSensorFrame read_samples(std::uint32_t update, const std::int32_t (&r
   return frame;
 }
 
+// AntLink's pace: a new image once the last is sent and 1/fps has passed, and at most
+// kChunksPerUpdate chunks in each update's send (its budget of about 1.8 Mbit/s).
+const int kChunksPerUpdate = 7;
+
 void send_camera(openr::LinkMailbox& mailbox, Camera& camera, std::uint32_t update) {
-  camera.credit += static_cast<long>(ers7::kSensorUpdateMs) * camera.fps;
-  if (camera.credit < 1000) return;
-  camera.credit -= 1000;
+  const long credit = camera.credit + static_cast<long>(ers7::kSensorUpdateMs) * camera.fps;
+  camera.credit = credit < 2000 ? credit : 2000;
   const int width = ers7::kCameraWidth, height = ers7::kCameraHeight - 1;
   openr::CameraLayer layer{update,
                            width,
@@ -71,23 +75,29 @@ void send_camera(openr::LinkMailbox& mailbox, Camera& camera, std::uint32_t upda
                            camera.layer.data(),
                            camera.layer.data() + width,
                            camera.layer.data() + 2 * width};
-  mailbox.on_camera_layer(layer);
-  const int bytes =
-      openr::scale_camera_layer(mailbox.latest_camera_layer(), camera.scale, camera.image.data());
-  for (int at = 0; at < bytes; at += kCameraChunkDataBytes) {
-    const int size = bytes - at < kCameraChunkDataBytes ? bytes - at : kCameraChunkDataBytes;
+  mailbox.on_camera_layer(layer);  // the layer comes every 33 ms, sent or not
+  if (camera.sent >= camera.bytes && camera.credit >= 1000) {
+    camera.credit -= 1000;
+    camera.bytes =
+        openr::scale_camera_layer(mailbox.latest_camera_layer(), camera.scale, camera.image.data());
+    camera.sent = 0;
+    ++camera.images;
+  }
+  for (int chunks = 0; chunks < kChunksPerUpdate && camera.sent < camera.bytes; ++chunks) {
+    const int size = camera.bytes - camera.sent < kCameraChunkDataBytes ? camera.bytes - camera.sent
+                                                                        : kCameraChunkDataBytes;
     CameraChunk chunk{camera.images,
                       update,
                       width / camera.scale,
                       height / camera.scale,
-                      static_cast<std::uint32_t>(at),
-                      camera.image.data() + at,
+                      static_cast<std::uint32_t>(camera.sent),
+                      camera.image.data() + camera.sent,
                       size};
     const int payload = encode_camera_chunk(chunk, frame_buffer + kHeaderBytes);
     sink = static_cast<std::uint32_t>(
         seal_frame(frame_buffer, kCameraChunk, payload, update, kToPc, kKey, BuiltinMac()));
+    camera.sent += size;
   }
-  ++camera.images;
 }
 
 }  // namespace

@@ -9,8 +9,9 @@
 set -u
 program=$1 cycles=${2:-60} smoke=${3:-}
 qemu=${QEMU_MIPSEL:-qemu-mipsel}
-count() { # count CYCLES FPS SCALE: instructions executed
-  "$qemu" -L /usr/mipsel-linux-gnu -singlestep -d exec,nochain "$program" "$@" 2>&1 >/dev/null | grep -c '^Trace'
+said=$(mktemp) && trap 'rm -f "$said"' EXIT
+count() { # count CYCLES FPS SCALE [frames]: instructions executed; what the program said in $said
+  "$qemu" -L /usr/mipsel-linux-gnu -singlestep -d exec,nochain "$program" "$@" 2>&1 >"$said" | grep -c '^Trace'
 }
 report() { # report LABEL FPS SCALE [frames]
   base=$(count 0 "$2" "$3" ${4:-}) && total=$(count "$cycles" "$2" "$3" ${4:-}) ||
@@ -20,7 +21,10 @@ report() { # report LABEL FPS SCALE [frames]
   # 32 ms of the 576 MHz CPU is 18,432,000 cycles; 8 ms is 4,608,000.
   period=$([ -n "${4:-}" ] && echo 4608000 || echo 18432000)
   share=$(awk -v n="$per_update" -v p="$period" 'BEGIN { printf "%.2f", 100 * n / p }')
-  echo "per $1: $per_update instructions ($share % of the CPU at 576 MHz)"
+  images=$(sed -n 's/.* images \([0-9]*\).*/\1/p' "$said")
+  sent=$([ -n "$images" ] && [ "$2" -gt 0 ] &&
+    awk -v i="$images" -v n="$cycles" 'BEGIN { printf ", %.1f images/s sent", i / (n * 0.032) }')
+  echo "per $1: $per_update instructions ($share % of the CPU at 576 MHz$sent)"
 }
 report "8 ms frame, walking" 0 1 frames
 report "32 ms update, camera off" 0 2
