@@ -71,9 +71,9 @@ TEST(CameraCopy, ScalingAveragesEachBlockFromMisalignedPlanes) {
     ASSERT_EQ(openr::scale_camera_layer(in, 2, out), 3 * (width / 2) * (height / 2));
     // Y block rows 0-1, columns 2-3: (2 + 3 + 12 + 13) / 4 = 7.5, rounded to 8.
     EXPECT_EQ(out[1], 8);
-    // Cb block rows 2-3, columns 6-7: (36 + 37 + 46 + 47) / 4 + ... all shifted by 2 * width.
-    EXPECT_EQ(out[2 * (width / 2) * (height / 2) + (width / 2) + 3],
-              (20 + 2 * width + 6 + 20 + 2 * width + 7 + 30 + 2 * width + 6 + 30 + 2 * width + 7 + 2) / 4);
+    // Cb block rows 2-3, columns 6-7. Cb starts 2 * width = 16 bytes into each row, so its
+    // pixels there are 42, 43, 52, 53: (190 + 2) / 4 = 48.
+    EXPECT_EQ(out[2 * (width / 2) * (height / 2) + (width / 2) + 3], 48);
     ASSERT_EQ(openr::scale_camera_layer(in, 4, out), 3 * 2 * 1);
   }
 }
